@@ -1,0 +1,146 @@
+"""The ``pure-jax`` command line.
+
+Every sub-command is declared here (flags and help) and implemented in the module
+that owns the work, imported only when that command runs, so ``--help`` is fast
+and one command's imports never slow another. Bad input ends with a one-line
+``pure-jax: error: FILE: FIELD: PROBLEM`` and exit status 2, never a traceback.
+"""
+from __future__ import annotations
+
+import argparse
+import importlib
+import os
+import sys
+
+
+def _add_replay(sub):
+    p = sub.add_parser("replay", help="run the onboard-faithful controller over a controller log",
+                       description="Runs a recorded controller log (NPZ: ranges, angle_min, angle_increment, usr_cmd, "
+                                   "odom_vel) through the exact onboard controller and writes its outputs (NPZ).")
+    p.add_argument("log", help="controller log, NPZ (formats.md)")
+    p.add_argument("--params", help="parameter YAML (any subset of the node's live names; others take defaults)")
+    p.add_argument("--out", required=True, help="output NPZ: vel_cmd, force_ideal, force_corrected, force_smoothed, alarm")
+    p.add_argument("--mode", type=int, default=3, choices=range(4), metavar="{0,1,2,3}",
+                   help="smc_mode: 0 off, 1 alarm only, 2 speed assistance, 3 assistance and alarm (default 3)")
+    p.set_defaults(handler="pure_jax.papf.replay:main")
+
+
+def _add_scan(sub):
+    p = sub.add_parser("scan", help="simulated obstacle scan from one pose",
+                       description="Ray-casts the robot's near-360-degree scan against a course's boxes, noise off.")
+    p.add_argument("--course", required=True, help="course YAML, or the name of a built-in course")
+    p.add_argument("--pose", required=True, nargs=3, type=float, metavar=("X", "Y", "YAW"),
+                   help="robot centre (m) and heading (rad) in the course frame")
+    p.add_argument("--beams", type=int, default=360, help="number of beams over the full circle (default 360)")
+    p.add_argument("--json", required=True, help="output JSON: angle_min, angle_increment, ranges")
+    p.set_defaults(handler="pure_jax.world.scan:main")
+
+
+def _add_courses(sub):
+    p = sub.add_parser("courses", help="list the built-in courses and draw them",
+                       description="Lists the built-in courses; with --plot draws each with its route and finish line.")
+    p.add_argument("--plot", help="output PNG of every built-in course (or those given with --course)")
+    p.add_argument("--course", action="append", default=[], help="course YAML or built-in name (repeatable)")
+    p.set_defaults(handler="pure_jax.world.course:main")
+
+
+def _add_step_response(sub):
+    p = sub.add_parser("step-response", help="velocity step response of the balancing robot",
+                       description="The robot, balancing with no rider input, commanded a forward velocity step.")
+    p.add_argument("--backend", choices=("reduced", "mjx"), default="reduced", help="physics backend (default reduced)")
+    p.add_argument("--speed", type=float, default=0.5, help="step size, m/s forward (default 0.5)")
+    p.add_argument("--seconds", type=float, default=3.0, help="duration, s (default 3)")
+    p.add_argument("--json", required=True, help="output JSON: t, v, tilt sampled at the control rate")
+    p.add_argument("--plot", help="also draw the response of both backends to this PNG")
+    p.set_defaults(handler="pure_jax.dynamics.step_response:main")
+
+
+def _add_riders_args(p):
+    p.add_argument("--group", choices=("abu", "mwcu", "all"), default="all", help="user group to sample riders from (default all)")
+    p.add_argument("--riders", type=int, default=10, help="number of sampled riders (default 10)")
+    p.add_argument("--riders-file", help="rider CSV (formats.md) instead of sampled riders")
+
+
+def _add_evaluate(sub):
+    p = sub.add_parser("evaluate", help="simulated trials with and without shared control",
+                       description="Simulated trials of riders on courses, with and without shared control; "
+                                   "JSON with the means per trial of Ci, Tc, Ct, Cm, failures, completed, per course.")
+    p.add_argument("--params", help="parameter YAML (default: the node's defaults)")
+    p.add_argument("--course", action="append", default=[], help="course YAML or built-in name (repeatable; default: the study's four)")
+    _add_riders_args(p)
+    p.add_argument("--trials", type=int, default=3, help="trials per rider and course (default 3)")
+    p.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
+    p.add_argument("--backend", choices=("reduced", "mjx"), default="reduced", help="physics backend (default reduced)")
+    p.add_argument("--json", required=True, help="output JSON")
+    p.set_defaults(handler="optimise.evaluate:main")
+
+
+def _add_study(sub):
+    p = sub.add_parser("study", help="the simulated counterpart of the published study",
+                       description="10 sampled riders per group, 2 courses x 2 widths x 2 modes x 3 trials each; "
+                                   "prints Table II and writes study.json, trials.csv and figures.")
+    p.add_argument("--params", help="parameter YAML (default: the node's defaults)")
+    p.add_argument("--out", required=True, help="output directory")
+    p.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
+    p.add_argument("--riders", type=int, default=10, help="riders per group (default 10, as the study)")
+    p.add_argument("--backend", choices=("reduced", "mjx"), default="reduced", help="physics backend (default reduced)")
+    p.set_defaults(handler="optimise.study:main")
+
+
+def _add_tune(sub):
+    p = sub.add_parser("tune", help="tune the shared controller per user group or per rider",
+                       description="Tunes the controller's parameters on simulated trials and writes DIR/G.yaml "
+                                   "(loadable by the node) and DIR/G.json (provenance).")
+    p.add_argument("--group", choices=("abu", "mwcu", "all"), default="all", help="user group (default all)")
+    p.add_argument("--out", required=True, help="output directory")
+    p.add_argument("--method", choices=("grad", "es", "both"), default="grad", help="gradient (optax) or evolution strategy (evosax)")
+    p.add_argument("--params", nargs="+", metavar="NAME", help="which live parameters to tune (default eta zeta epsilon FB_coef LR_coef)")
+    p.add_argument("--steps", type=int, help="optimiser steps (default depends on --quick)")
+    p.add_argument("--quick", action="store_true", help="a small, fast run (for a smoke test)")
+    p.add_argument("--riders-file", help="rider CSV (formats.md)")
+    p.add_argument("--per-rider", action="store_true", help="with --riders-file: one parameter file per rider id")
+    p.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
+    p.add_argument("--resume", action="store_true", help="resume from the checkpoint in --out")
+    p.set_defaults(handler="optimise.tune:main")
+
+
+def _add_bench(sub):
+    p = sub.add_parser("bench", help="throughput figures, measured in one run",
+                       description="Closed-loop throughput per backend, native MuJoCo physics, gradient cost ratio.")
+    p.add_argument("--json", required=True, help="output JSON")
+    p.add_argument("--batch", type=int, default=1024, help="batch of riders x courses (default 1024)")
+    p.add_argument("--seconds", type=float, default=2.0, help="simulated seconds per rollout (default 2)")
+    p.add_argument("--skip-mjx", action="store_true", help="leave out the MJX backend")
+    p.set_defaults(handler="bench.run:main")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="pure-jax", description="Simulate and tune PURE's shared controller.")
+    from pure_jax import __version__
+    parser.add_argument("--version", action="version", version=f"pure-jax {__version__}")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
+    for add in (_add_tune, _add_evaluate, _add_study, _add_replay, _add_scan, _add_courses, _add_step_response, _add_bench):
+        add(sub)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    os.environ.setdefault("TF_CPP_MIN_LOG_LEVEL", "2")
+    from pure_jax.errors import InputError
+
+    module_name, func_name = args.handler.split(":")
+    try:
+        handler = getattr(importlib.import_module(module_name), func_name)
+        return int(handler(args) or 0)
+    except InputError as e:
+        print(f"pure-jax: error: {e}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("pure-jax: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

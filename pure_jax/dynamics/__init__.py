@@ -1,0 +1,1 @@
+"""Ballbot physics."""
