@@ -118,6 +118,12 @@ def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="pure-jax", description="Simulate and tune PURE's shared controller.")
     from pure_jax import __version__
     parser.add_argument("--version", action="version", version=f"pure-jax {__version__}")
+    scale = parser.add_argument_group("scale-out (any command)")
+    scale.add_argument("--cpu-devices", type=int, metavar="N",
+                       help="split the CPU into N JAX devices (the batch is sharded over all local devices)")
+    scale.add_argument("--coordinator", metavar="HOST:PORT", help="jax.distributed coordinator address (multi-host runs)")
+    scale.add_argument("--num-processes", type=int, default=1, help="number of processes in a multi-host run")
+    scale.add_argument("--process-id", type=int, default=0, help="this process's id in a multi-host run")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
     for add in (_add_tune, _add_evaluate, _add_study, _add_replay, _add_scan, _add_courses, _add_step_response, _add_bench):
         add(sub)
@@ -129,6 +135,20 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     os.environ.setdefault("TF_CPP_MIN_LOG_LEVEL", "2")
     from pure_jax.errors import InputError
+
+    if args.cpu_devices is not None:
+        if args.cpu_devices < 1:
+            print("pure-jax: error: --cpu-devices: must be at least 1", file=sys.stderr)
+            return 2
+        # Must precede JAX's first use; commands import JAX only below.
+        os.environ["XLA_FLAGS"] = (os.environ.get("XLA_FLAGS", "")
+                                   + f" --xla_force_host_platform_device_count={args.cpu_devices}").strip()
+    if args.coordinator:
+        if not 0 <= args.process_id < args.num_processes:
+            print("pure-jax: error: --process-id: must be in [0, --num-processes)", file=sys.stderr)
+            return 2
+        from pure_jax import shard
+        shard.initialize(args.coordinator, args.num_processes, args.process_id)
 
     module_name, func_name = args.handler.split(":")
     try:

@@ -1,0 +1,38 @@
+"""Sharded versus one-device throughput at the same total batch (run with 2+ CPU devices).
+
+Prints one JSON line: rider-seconds per second on one device and on all local
+devices, their ratio, and whether the two runs gave identical results.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+
+import jax
+import numpy as np
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--batch", type=int, default=1024)
+    ap.add_argument("--seconds", type=float, default=1.0)
+    a = ap.parse_args()
+    from bench.run import _inputs, _time
+    from pure_jax import params as P, shard, sim
+    cfg = sim.SimConfig(max_seconds=a.seconds, early_exit=False)
+    params = P.controller_params()
+    fn = jax.jit(lambda *x: sim.batched_rollout(cfg, params, *x))
+    inputs = _inputs(a.batch)
+    one = jax.device_put(inputs, jax.local_devices()[0])
+    _, t1, r1 = _time(fn, *one)
+    many = shard.shard_batch(inputs)
+    _, tn, rn = _time(fn, *many)
+    same = all(np.array_equal(np.asarray(x), np.asarray(y), equal_nan=True)
+               for x, y in zip(jax.tree_util.tree_leaves(r1), jax.tree_util.tree_leaves(rn)))
+    print(json.dumps({"devices": jax.local_device_count(), "one_device_rider_seconds_per_s": a.batch * a.seconds / t1,
+                      "sharded_rider_seconds_per_s": a.batch * a.seconds / tn, "speedup": t1 / tn,
+                      "identical_results": bool(same), "batch": a.batch}))
+
+
+if __name__ == "__main__":
+    main()

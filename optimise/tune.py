@@ -1,0 +1,406 @@
+"""`pure-jax tune`: shared-controller parameters per user group or per rider.
+
+Two optimisers over the same bounded parametrisation ``value = lo + (hi - lo) *
+sigmoid(z)`` (so no step, and no exported value, can leave the node's range):
+
+- ``grad``: forward-mode sensitivities (``jax.jacfwd`` through the unrolled closed
+  loop, as DiffTune) of the *smooth* objective, Adam steps from optax, and a
+  temperature schedule that takes the relaxed controller toward the exact one.
+- ``es``: CMA-ES from evosax (ask / tell) on the *exact* objective.
+
+Each step draws fresh trial noise from ``fold_in(seed, step)``, so a run is a
+pure function of its seed; the optimiser state is checkpointed after every step
+(atomically), and ``--resume`` continues from it to the same end result.
+Held-out riders and courses (never seen in training) score the defaults and the
+tuned values at the end.
+"""
+from __future__ import annotations
+
+import dataclasses
+import datetime
+import hashlib
+import json
+import os
+import pickle
+import sys
+import time
+from typing import Any, Sequence
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+from tqdm.auto import tqdm
+
+from optimise import objective, trials
+from pure_jax import __version__
+from pure_jax import params as P
+from pure_jax import sim
+from pure_jax.errors import InputError
+from pure_jax.rider import profile as rider_profile
+from pure_jax.world import course as world_course
+
+
+@dataclasses.dataclass(frozen=True)
+class TuneConfig:
+    """Sizes of a tuning job. The defaults finish within 10 minutes on 2 cores."""
+
+    steps: int = 24
+    riders: int = 8                 # training riders
+    train_courses: tuple = ("training", "gen:st:1", "gen:zz:2", "gen:narrowing:3", "gen:turns:4", "gen:doorway:5")
+    courses_per_step: int = 3       # courses drawn per step (rotating through train_courses)
+    heldout_riders: int = 10
+    heldout_courses: tuple = ("st_wide", "st_narrow", "zz_wide", "zz_narrow", "gen:st:101", "gen:zz:102")
+    heldout_trials: int = 2
+    max_seconds: float = 45.0
+    popsize: int = 8                # CMA-ES
+    es_sigma: float = 0.6           # in z units
+    lr: float = 0.15                # Adam, in z units
+    temperature0: float = 1.0       # relative temperature of the smooth controller at step 0 ...
+    temperature1: float = 0.05      # ... and at the last step
+    eval_every: int = 4             # exact objective on the monitor batch, every so many steps
+
+    @classmethod
+    def quick(cls) -> "TuneConfig":
+        return cls(steps=3, riders=3, train_courses=("training", "gen:st:1"), courses_per_step=2, heldout_riders=3,
+                   heldout_courses=("st_narrow", "zz_narrow"), heldout_trials=1, max_seconds=30.0, popsize=4,
+                   eval_every=3)
+
+
+def to_values(z, names: Sequence[str]):
+    lo = jnp.array([P.LIVE_PARAMS[n].lo for n in names])
+    hi = jnp.array([P.LIVE_PARAMS[n].hi for n in names])
+    return lo + (hi - lo) * jax.nn.sigmoid(z)
+
+
+def from_values(values: dict, names: Sequence[str]) -> np.ndarray:
+    out = []
+    for n in names:
+        spec = P.LIVE_PARAMS[n]
+        u = (values[n] - spec.lo) / (spec.hi - spec.lo)
+        u = float(np.clip(u, 1e-3, 1 - 1e-3))
+        out.append(np.log(u / (1 - u)))
+    return np.asarray(out, np.float32)
+
+
+def export_values(z, names, base: dict) -> dict:
+    """Finite, in range, rounded to 4 decimals (still in range: the bounds have fewer)."""
+    v = np.asarray(to_values(jnp.asarray(z), names), np.float64)
+    out = dict(base)
+    for n, x in zip(names, v):
+        spec = P.LIVE_PARAMS[n]
+        out[n] = float(np.clip(round(float(x), 4), spec.lo, spec.hi))
+    return P.validate(out)
+
+
+def params_from_z(z, names, base: dict) -> P.ControllerParams:
+    vals = to_values(z, names)
+    full = dict(P.complete(base))
+    for i, n in enumerate(names):
+        full[n] = vals[..., i]
+    return P.ControllerParams(**full)
+
+
+def _course_specs(names):
+    specs = []
+    for n in names:
+        if n.startswith("gen:"):
+            _, family, seed = n.split(":")
+            specs.append(world_course.generate_course(int(seed), family))
+        else:
+            specs.append(world_course.load_course(n))
+    return specs
+
+
+class Problem:
+    """The training and held-out trials of one tuning job, and their compiled objective."""
+
+    def __init__(self, cfg: TuneConfig, profiles, names, base, weights: objective.Weights, seed: int,
+                 heldout_profiles=None):
+        self.cfg, self.names, self.base, self.w, self.seed = cfg, tuple(names), dict(base), weights, seed
+        self.sim_cfg = sim.SimConfig(max_seconds=cfg.max_seconds)
+        self.profiles = profiles
+        self.n_riders = int(np.shape(profiles.weight_kg)[0])
+        self.train_specs = _course_specs(cfg.train_courses)
+        self.heldout_specs = _course_specs(cfg.heldout_courses)
+        n_box = max(max(len(s.boxes) for s in self.train_specs + self.heldout_specs), 1)
+        n_route = max(len(s.route) for s in self.train_specs + self.heldout_specs)
+        self.train_courses = world_course.stack_courses(self.train_specs, n_box, n_route)
+        self.heldout_courses = world_course.stack_courses(self.heldout_specs, n_box, n_route)
+        self.heldout_profiles = heldout_profiles if heldout_profiles is not None else profiles
+        self._refs: dict[int, Any] = {}
+
+    # -- trial batches ---------------------------------------------------------------
+    def step_table(self, step: int) -> trials.TrialTable:
+        """Every training rider on ``courses_per_step`` courses, rotating with the step."""
+        n_c = len(self.train_specs)
+        chosen = [(step * self.cfg.courses_per_step + j) % n_c for j in range(min(self.cfg.courses_per_step, n_c))]
+        r, c = np.meshgrid(np.arange(self.n_riders), np.asarray(chosen), indexing="ij")
+        r, c = r.ravel(), c.ravel()
+        return trials.TrialTable(r, c, np.full_like(r, step), np.full_like(r, sim.MODE_SC))
+
+    def keys(self, table, salt: int):
+        return trials.trial_keys(self.seed * 1000003 + salt, table)
+
+    def reference(self, step: int, table) -> objective.Reference:
+        """No-shared-control figures of the same trials (independent of the tuned parameters)."""
+        if step not in self._refs:
+            res = sim.batched_rollout(self.sim_cfg, P.controller_params(self.base),
+                                      jnp.full(len(table.rider), sim.MODE_NO_SC, jnp.int32),
+                                      trials.take(self.profiles, table.rider),
+                                      trials.take(self.train_courses, table.course), self.keys(table, 0))
+            res = jax.device_get(res)._asdict()
+            self._refs[step] = objective.make_reference(res, table.course)
+        return self._refs[step]
+
+    # -- objectives --------------------------------------------------------------------
+    def smooth_value_and_grad(self, z, step: int, temperature: float):
+        table = self.step_table(step)
+        ref = self.reference(step, table)
+        prof, courses = trials.take(self.profiles, table.rider), trials.take(self.train_courses, table.course)
+        keys = self.keys(table, 0)
+        return _smooth_vg(self.sim_cfg, self.names, _freeze(self.base), self.w, jnp.asarray(z), prof, courses, keys,
+                          ref, jnp.float32(temperature))
+
+    def exact_population(self, zs, step: int):
+        """Exact objective of each candidate in ``zs`` (P, d) on the step's trials."""
+        table = self.step_table(step)
+        ref = self.reference(step, table)
+        prof, courses = trials.take(self.profiles, table.rider), trials.take(self.train_courses, table.course)
+        return _exact_population(self.sim_cfg, self.names, _freeze(self.base), self.w, jnp.asarray(zs), prof,
+                                 courses, self.keys(table, 0), ref)
+
+    def heldout(self, values: dict, progress=True) -> dict:
+        """Defaults-style report (sc and no_sc) of ``values`` on held-out riders and courses."""
+        from optimise.evaluate import evaluate
+        out, _, _ = evaluate(self.sim_cfg, values, self.heldout_profiles, self.heldout_specs,
+                             self.cfg.heldout_trials, self.seed + 4242, progress=progress)
+        return out
+
+
+def _freeze(d: dict):
+    return tuple(sorted(d.items()))
+
+
+def _sc_results(sim_cfg, names, base, z, prof, courses, keys, temperature):
+    params = params_from_z(z, names, dict(base))
+    n = keys.shape[0]
+    res = sim.batched_rollout(sim_cfg, params, jnp.full(n, sim.MODE_SC, jnp.int32), prof, courses, keys, temperature)
+    return res._asdict()
+
+
+def _smooth_vg_impl(sim_cfg, names, base, w, z, prof, courses, keys, ref, temperature):
+    def f(zz):
+        res = _sc_results(sim_cfg, names, base, zz, prof, courses, keys, temperature)
+        valid = 1.0 - res["diverged"]
+        j = objective.combine(objective.smooth_terms(res, ref, w, sim_cfg.max_seconds), w, valid)
+        j_exactish = objective.combine(objective.exact_terms(res, ref), w, valid)
+        return j, (j, j_exactish, jnp.mean(res["Ci"]))
+    grad, aux = jax.jacfwd(f, has_aux=True)(z)
+    return aux[0], grad, aux[1], aux[2]
+
+
+_smooth_vg = jax.jit(_smooth_vg_impl, static_argnums=(0, 1, 2, 3))
+
+
+def _exact_population_impl(sim_cfg, names, base, w, zs, prof, courses, keys, ref):
+    n_pop, n = zs.shape[0], keys.shape[0]
+    z_all = jnp.repeat(zs, n, axis=0)
+    tile = lambda t: jax.tree_util.tree_map(lambda x: jnp.tile(x, (n_pop,) + (1,) * (x.ndim - 1)), t)
+    res = _sc_results(sim_cfg, names, base, z_all, tile(prof), tile(courses), tile(keys), jnp.float32(0.0))
+    ref_all = objective.Reference(jnp.tile(ref.Tc, n_pop), jnp.tile(ref.lag, n_pop))
+    terms = objective.exact_terms(res, ref_all)
+    valid = (1.0 - res["diverged"]).reshape(n_pop, n)
+    terms = {k: v.reshape(n_pop, n) for k, v in terms.items()}
+    return jax.vmap(lambda t, v: objective.combine(t, w, v))(terms, valid), jnp.mean(res["Ci"].reshape(n_pop, n), 1)
+
+
+_exact_population = jax.jit(_exact_population_impl, static_argnums=(0, 1, 2, 3))
+
+
+# -- checkpoints -----------------------------------------------------------------------
+def _ckpt_path(out_dir, stem):
+    return os.path.join(out_dir, f".{stem}.checkpoint.pkl")
+
+
+def save_checkpoint(path, state: dict) -> None:
+    from pure_jax.fileio import atomic_path
+    leaves, _ = jax.tree_util.tree_flatten(state["opt"])
+    blob = dict(state, opt=[np.asarray(x) for x in leaves])
+    with atomic_path(path) as tmp:
+        with open(tmp, "wb") as f:
+            pickle.dump(blob, f)
+
+
+def load_checkpoint(path, opt_template) -> dict | None:
+    if not os.path.exists(path):
+        return None
+    try:
+        with open(path, "rb") as f:
+            blob = pickle.load(f)
+    except Exception as e:  # noqa: BLE001 - a corrupt checkpoint is an input error
+        raise InputError(path, "", f"unreadable checkpoint ({type(e).__name__}); delete it to start afresh") from None
+    treedef = jax.tree_util.tree_structure(opt_template)
+    blob["opt"] = jax.tree_util.tree_unflatten(treedef, [jnp.asarray(x) for x in blob["opt"]])
+    return blob
+
+
+def run_method(problem: Problem, method: str, out_dir: str, stem: str, resume: bool, progress: bool = True) -> dict:
+    """Runs one optimiser to completion (resuming from its checkpoint if asked)."""
+    import optax
+    from evosax.algorithms import CMA_ES
+
+    cfg, names = problem.cfg, problem.names
+    z0 = jnp.asarray(from_values(P.complete(problem.base), names))
+    fingerprint = hashlib.sha256(repr((dataclasses.asdict(cfg), names, method, problem.seed, stem,
+                                       sorted(problem.base.items()), tuple(problem.w))).encode()).hexdigest()[:16]
+    if method == "grad":
+        opt = optax.adam(cfg.lr)
+        opt_state = opt.init(z0)
+    else:
+        es = CMA_ES(population_size=cfg.popsize, solution=z0)
+        es_params = es.default_params.replace(std_init=cfg.es_sigma)
+        opt_state = es.init(jax.random.key(problem.seed), z0, es_params)
+    state = {"step": 0, "z": np.asarray(z0), "opt": opt_state, "history": [], "rollouts": 0,
+             "fingerprint": fingerprint, "best_z": np.asarray(z0), "best": float("inf")}
+    path = _ckpt_path(out_dir, f"{stem}.{method}")
+    if resume:
+        loaded = load_checkpoint(path, opt_state)
+        if loaded is not None and loaded.get("fingerprint") == fingerprint:
+            state = loaded
+            print(f"resuming {method} from step {state['step']} ({path})", file=sys.stderr)
+        elif loaded is not None:
+            print(f"checkpoint {path} is for another job; starting afresh", file=sys.stderr)
+    bar = tqdm(total=cfg.steps, initial=state["step"], desc=f"tune {stem} [{method}]", unit="step",
+               disable=not progress)
+    n_per_step = problem.n_riders * min(cfg.courses_per_step, len(problem.train_specs))
+    while state["step"] < cfg.steps:
+        k = state["step"]
+        t0 = time.perf_counter()
+        if method == "grad":
+            frac = k / max(cfg.steps - 1, 1)
+            temp = cfg.temperature0 * (cfg.temperature1 / cfg.temperature0) ** frac
+            value, grad, exactish, ci = problem.smooth_value_and_grad(jnp.asarray(state["z"]), k, temp)
+            grad = jnp.where(jnp.isfinite(grad), grad, 0.0)
+            updates, new_opt = opt.update(grad, state["opt"], jnp.asarray(state["z"]))
+            z_new = optax.apply_updates(jnp.asarray(state["z"]), updates)
+            entry = {"step": k, "smooth": float(value), "objective": float(exactish), "Ci": float(ci),
+                     "temperature": float(temp), "rollouts": state["rollouts"] + n_per_step}
+            rollouts = n_per_step
+            cand_z, cand_f = np.asarray(state["z"]), float(exactish)
+        else:
+            key = jax.random.fold_in(jax.random.key(problem.seed), k)
+            pop, ask_state = es.ask(key, state["opt"], es_params)
+            fit, ci = problem.exact_population(pop, k)
+            fit = jnp.where(jnp.isfinite(fit), fit, 1e6)
+            new_opt, _ = es.tell(key, pop, fit, ask_state, es_params)
+            z_new = new_opt.mean
+            best = int(jnp.argmin(fit))
+            entry = {"step": k, "objective": float(fit[best]), "mean_objective": float(jnp.mean(fit)),
+                     "Ci": float(ci[best]), "rollouts": state["rollouts"] + n_per_step * cfg.popsize}
+            rollouts = n_per_step * cfg.popsize
+            cand_z, cand_f = np.asarray(pop[best]), float(fit[best])
+        entry["seconds"] = time.perf_counter() - t0
+        entry["values"] = {n: float(v) for n, v in zip(names, np.asarray(to_values(jnp.asarray(z_new), names)))}
+        state = dict(state, step=k + 1, z=np.asarray(z_new), opt=new_opt, rollouts=state["rollouts"] + rollouts,
+                     history=state["history"] + [entry])
+        save_checkpoint(path, state)
+        bar.set_postfix(objective=f"{entry['objective']:.3f}", Ci=f"{entry['Ci']:.2f}")
+        bar.update(1)
+    bar.close()
+    return state
+
+
+def convergence_figure(histories: dict, path: str) -> None:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from pure_jax.fileio import atomic_path
+    fig, ax = plt.subplots(figsize=(6, 4))
+    for method, hist in histories.items():
+        x = [h["rollouts"] for h in hist]
+        ax.plot(x, [h["objective"] for h in hist], "o-", label={"grad": "gradient (smooth loop, optax Adam)",
+                                                                 "es": "CMA-ES (evosax, exact loop)"}[method])
+    ax.set_xlabel("rollouts spent")
+    ax.set_ylabel("objective on the step's trials (lower is better)")
+    ax.grid(alpha=0.3)
+    ax.legend()
+    fig.tight_layout()
+    with atomic_path(path, suffix=".png") as tmp:
+        fig.savefig(tmp, dpi=110, format="png")
+    plt.close(fig)
+
+
+def tune_one(stem: str, group: str, profiles, heldout_profiles, args, cfg: TuneConfig, names, out_dir,
+             progress=True) -> dict:
+    base = P.defaults()
+    weights = objective.GROUP_WEIGHTS[group]
+    problem = Problem(cfg, profiles, names, base, weights, args.seed, heldout_profiles)
+    methods = ("grad", "es") if args.method == "both" else (args.method,)
+    t0 = time.perf_counter()
+    states = {m: run_method(problem, m, out_dir, stem, args.resume, progress) for m in methods}
+    # The exported values: the last iterate of the first method (gradient if run).
+    main_method = methods[0]
+    tuned = export_values(states[main_method]["z"], names, base)
+    print(f"{stem}: held-out evaluation (defaults vs tuned)...", file=sys.stderr)
+    before = problem.heldout(base, progress)
+    after = problem.heldout(tuned, progress)
+    elapsed = time.perf_counter() - t0
+    provenance = {
+        "group": group, "rider": stem if stem != group else None, "method": main_method, "methods_run": list(methods),
+        "tuned_names": list(names), "seed": args.seed, "objective": objective.__doc__.strip().splitlines()[0],
+        "weights": weights._asdict(), "config": dataclasses.asdict(cfg), "software": f"pure-jax {__version__}",
+        "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
+        "heldout": {"defaults": before, "tuned": after}, "history": {m: s["history"] for m, s in states.items()},
+        "rollouts": {m: s["rollouts"] for m, s in states.items()}, "wall_seconds": elapsed,
+    }
+    ci0, ci1 = before["sc"]["Ci"], after["sc"]["Ci"]
+    tc0, tc1 = before["sc"]["Tc"], after["sc"]["Tc"]
+    header = [f"pure-jax tuned parameters · {'rider ' + stem if stem != group else 'group ' + group} · "
+              f"method {main_method} · seed {args.seed}",
+              f"held-out Ci {ci0:.2f} -> {ci1:.2f}, Tc {tc0:.1f} -> {tc1:.1f} s (defaults -> tuned, shared control)",
+              f"pure-jax {__version__}, {provenance['date']}; full provenance in {stem}.json"]
+    # Only the tuned names (others are the node's defaults) go into the node's file.
+    P.write_params(os.path.join(out_dir, f"{stem}.yaml"), {n: tuned[n] for n in names}, provenance, header)
+    convergence_figure({m: s["history"] for m, s in states.items()}, os.path.join(out_dir, f"{stem}_convergence.png"))
+    for m in methods:
+        try:
+            os.remove(_ckpt_path(out_dir, f"{stem}.{m}"))
+        except FileNotFoundError:
+            pass
+    print(f"{stem}: " + ", ".join(f"{n} {tuned[n]:.4g}" for n in names))
+    print(f"{stem}: held-out (shared control) Ci {ci0:.2f} -> {ci1:.2f}, Tc {tc0:.1f} -> {tc1:.1f} s, "
+          f"intrusiveness {before['sc']['intrusiveness']:.3f} -> {after['sc']['intrusiveness']:.3f}; "
+          f"no shared control Ci {before['no_sc']['Ci']:.2f}")
+    return provenance
+
+
+def main(args) -> int:
+    names = tuple(args.params or P.DEFAULT_TUNED)
+    for n in names:
+        if n not in P.LIVE_PARAMS:
+            raise InputError("--params", n, f"unknown parameter (choose from {', '.join(P.LIVE_PARAMS)})")
+    if len(set(names)) != len(names):
+        raise InputError("--params", "", "a parameter is named twice")
+    cfg = TuneConfig.quick() if args.quick else TuneConfig()
+    if args.steps is not None:
+        if args.steps < 1:
+            raise InputError("--steps", "", f"must be at least 1, got {args.steps}")
+        cfg = dataclasses.replace(cfg, steps=args.steps)
+    if args.per_rider and not args.riders_file:
+        raise InputError("--per-rider", "", "needs --riders-file")
+    os.makedirs(args.out, exist_ok=True)
+    key = jax.random.key(args.seed)
+    if args.riders_file:
+        ids, profiles = rider_profile.load_riders_csv(args.riders_file)
+        if args.per_rider:
+            for i, rid in enumerate(ids):
+                one = jax.tree_util.tree_map(lambda x: jnp.repeat(jnp.asarray(x)[i:i + 1], 2, axis=0), profiles)
+                tune_one(rid, "abu" if int(profiles.group[i]) == 0 else "mwcu", one, one, args, cfg, names, args.out)
+            return 0
+        tune_one(args.group, args.group, profiles, profiles, args, cfg, names, args.out)
+        return 0
+    train = rider_profile.sample_population(jax.random.fold_in(key, 1), args.group, cfg.riders)
+    held = rider_profile.sample_population(jax.random.fold_in(key, 2), args.group, cfg.heldout_riders)
+    tune_one(args.group, args.group, train, held, args, cfg, names, args.out)
+    print(f"wrote {os.path.join(args.out, args.group + '.yaml')} and .json")
+    return 0
