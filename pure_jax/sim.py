@@ -182,7 +182,8 @@ def _control_tick(cfg: SimConfig, params, mode, temperature, profile, course, fe
     dt = cfg.dt
     key, k_rider = jax.random.split(s.key)
     obs = backend.observe(s.phys)
-    rider_state, action = behaviour.act(profile, s.rider, obs, course, k_rider, dt)
+    rider_state, action = behaviour.act(profile, s.rider, obs, course, k_rider, dt, max_speed=params.max_speed,
+                                        ranges=tes)
     usr = mapping.lean_to_command(params.max_speed, params.ball_radius, tes, obs, action.twist_deg)
     ctrl, out = papf.tick_prepared(params, s.ctrl, features, usr, obs.vel_robot, mode, False, temperature)
     force, _ = collisions.contact(course, obs.pos, obs.vel)
@@ -204,7 +205,7 @@ def _control_tick(cfg: SimConfig, params, mode, temperature, profile, course, fe
     reversal = (sign * s.prev_lean_rate_sign < 0).astype(jnp.float32)
     max_moment = jnp.maximum(body.max_moment, 1.0)
     pen = jnp.sum(collisions.soft_penetration(course, new_obs.pos))
-    clearance = collisions.clearance(course, new_obs.pos) if hasattr(collisions, "clearance") else s.acc.min_clearance
+    clearance = jnp.min(collisions.box_distance(course, new_obs.pos)[0]) - collisions.ROBOT_RADIUS
     speed = jnp.sqrt(jnp.sum(new_obs.vel ** 2) + 1e-12)
     a = s.acc
     acc = Accumulators(

@@ -1,0 +1,453 @@
+"""The onboard shared controller (``shared/spec/onboard.md``), in pure JAX.
+
+One control tick of the robot's shared-control node, step for step, with the node's
+parameter names and meanings:
+
+* :func:`tick` -- the whole tick, ``(state, output)``.
+* :func:`prepare_scan` + :func:`tick_prepared` -- the same tick split in two: everything
+  that depends only on the scan (beam directions, end points, padding, strip membership,
+  spin samples, the alarm's critical point) is computed once per scan update (20 Hz in
+  the closed loop) and reused by every control tick (200 Hz).
+
+Everything is unbatched, jit/vmap-able, vectorised over beams, and never emits NaN.
+
+Temperature (the smooth relaxation)
+-----------------------------------
+``temperature == 0`` is the node's exact, piecewise form. With ``temperature = T > 0`` the
+hard tests are replaced by logistic gates ``sigmoid(margin / (T * unit))``, ``clip`` by a
+soft clip and ``abs`` by a smooth absolute value, with one dimensionless ``T`` and a unit
+per quantity:
+
+=====================================================  ==============================
+test                                                   softness (``T * unit``)
+=====================================================  ==============================
+``r <= thr``, ``|ry| <= 0.15``, ``|rx| <= 0.5``,      ``T * 1 m``
+padding zone ``|ry| <= 0.2``
+front/back padding side ``c >= 0``                     ``T`` (direction cosine)
+sign gates ``c * ux > 0``, ``s * uy > 0``              ``T * M`` (rad/s, M = max_speed /
+                                                       ball_radius)
+``|ux|``, ``|uy|`` in step 5, ``|vx| < |ix|``          ``T * M``
+cascade ``vx * ix > 0``                                ``T * M**2``
+``clip(f, -1, 1)`` (f dimensionless)                   ``T``
+=====================================================  ==============================
+
+so ``T = 0.01`` softens lengths over about 1 cm and velocities over 1 % of the top speed.
+The counts ``nx``, ``ny`` become sums of the same gates. The smooth form is
+differentiable in eta, zeta, epsilon, FB_coef, LR_coef, in the state, usr, odom and the
+ranges. Spin scaling and the alarm are not relaxed (they do not depend on the tuned
+parameters; the alarm carries no gradient at all).
+
+A Python-number temperature selects one form when tracing (no cost for the other); a
+traced temperature computes the exact tick and the smooth tick (at a safe temperature 1
+when ``T == 0``) and selects with ``jnp.where(T > 0, smooth, exact)``, so the result at
+``T == 0`` is the exact computation itself and its gradient is finite (the exact form's).
+
+Interpretations of onboard.md (documented choices)
+--------------------------------------------------
+* Empty scan: a scan of length 0, or one in which every beam is NaN. Then the output is
+  usr (as with the override). A scan with any non-NaN beam (even only +inf) is not empty.
+* Pass-through (modes 0 and 1, empty scan, override): the three stages (ideal, corrected,
+  smoothed) all equal usr's (x, y) (formats.md), the spin is not scaled, and the node's
+  memory ``old`` takes usr's (x, y) -- the last smoothed command is usr -- so the filter
+  resumes without a jump when assistance resumes.
+* The alarm depends only on the mode (1 and 3), the scan and usr; the override does not
+  silence it. ``alarm`` is the volume when it exceeds 0.05, else 0.
+* Non-finite beams never contribute a force: NaN and +inf fail ``r <= thr``; -inf passes it
+  but its end point is infinite (or NaN), so it lies in no strip. A -inf beam can still be
+  the alarm's critical point (``dc = -inf``: full volume when ``alarm_thre_upper >
+  alarm_thre_lower``), exactly as the node's comparisons give.
+* Finite outputs where the node's IEEE arithmetic would give NaN or inf: ``1/r`` is
+  capped at ``1e6`` (``|padded r| < 1 um``; the node gets inf), so ``eta = 0`` or
+  ``FB_coef = 0`` with such a beam gives no force instead of ``0 * inf = NaN``, and a
+  huge force saturates the clip as the node's inf does. Spin scaling with
+  ``spin_thre_upper == spin_thre_lower`` and ``d <= upper`` scales by 0 (the node divides
+  by zero: -inf clips to 0, 0/0 gives NaN and is sent as 0). An alarm volume that is NaN
+  (0/0) is silent, as the node's ``> 0.05`` test is false for NaN.
+* The memory is stored with non-finite components replaced by 0 (only reachable with
+  non-finite usr or odom; the node would hold NaN and send 0 until restarted).
+* A mode outside 0..3 passes usr through and is silent.
+"""
+from __future__ import annotations
+
+from typing import Any, NamedTuple
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+
+Array = Any
+
+#: The strips, padding zone and critical geometry of onboard.md (m).
+FB_STRIP = 0.15        # |ry| <= 0.15: front/back strip
+LR_STRIP = 0.5         # |rx| <= 0.5: left/right strip
+PAD_ZONE = 0.2         # |ry| <= 0.2: padded beams
+PAD_FRONT_EXTRA = 0.1  # front beams are padded by dist_thre_padding + 0.1
+NO_POINT = 7.0         # the "none" distance of the spin samples and the critical point
+SPIN_RX = (0.1, 0.4)   # the spin samples' |rx| window
+SPIN_GATE = 0.05       # spin scaling acts when |uz| > 0.05 * M
+ALARM_SOUNDS = 0.05    # the alarm sounds when the volume exceeds this
+#: Cap of 1/r (1/m): |padded r| below 1 um counts as 1 um, keeping every sum finite.
+INV_R_MAX = 1e6
+
+
+class ControllerState(NamedTuple):
+    old: Array  # (2,) the last smoothed command, rad/s of the ball
+
+
+class TickOutput(NamedTuple):
+    vel_cmd: Array          # (3,) rad/s of the ball: (sx, sy, uz * scale_spin), NaN sent as 0
+    force_ideal: Array      # (2,) ix, iy (step 5; usr x, y in pass-through)
+    force_corrected: Array  # (2,) cx, cy (step 6)
+    force_smoothed: Array   # (2,) sx, sy (step 7)
+    alarm: Array            # () the alarm volume, 0 when silent
+
+
+class ScanFeatures(NamedTuple):
+    """Everything one tick needs that depends only on the scan (and the padding)."""
+
+    c: Array          # (N,) cos a_i
+    s: Array          # (N,) sin a_i
+    r: Array          # (N,) raw range, non-finite beams replaced by NO_POINT (see valid)
+    rx: Array         # (N,) c * r (raw, sanitised)
+    ry: Array         # (N,) s * r
+    valid: Array      # (N,) bool: raw range finite (only these can make a force)
+    r_pad: Array      # (N,) padded range (exact padding, sanitised)
+    inv_r_pad: Array  # (N,) 1 / r_pad, capped at INV_R_MAX
+    c_fb: Array       # (N,) c on the beams of the front/back strip, 0 elsewhere
+    s_lr: Array       # (N,) s on the beams of the left/right strip, 0 elsewhere
+    fb_strip: Array   # (N,) bool: valid and |ry| <= 0.15
+    lr_strip: Array   # (N,) bool: valid and |rx| <= 0.5
+    empty: Array      # () bool: no beam at all, or every beam NaN
+    spin_d_cw: Array  # () smallest clockwise spin sample |ry| (7.0 if none)
+    spin_d_ccw: Array  # () smallest counter-clockwise sample (7.0 if none)
+    crit_d: Array     # () the critical point's padded range (7.0 if none; may be -inf)
+    crit_a: Array     # () its angle (0 if none)
+
+
+def init_state() -> ControllerState:
+    """The node's memory at start-up: ``old = (0, 0)``."""
+    return ControllerState(old=jnp.zeros((2,), dtype=_dtype()))
+
+
+# --------------------------------------------------------------------------- helpers
+
+def _dtype():
+    return jnp.result_type(float)  # float32, or float64 under jax.enable_x64
+
+
+def _f(x):
+    return jnp.asarray(x, dtype=_dtype())
+
+
+def _static_temperature(temperature):
+    """The temperature as a Python float when it is known at trace time, else None."""
+    if isinstance(temperature, (bool, int, float, np.integer, np.floating)):
+        return float(temperature)
+    if isinstance(temperature, np.ndarray) and temperature.shape == ():
+        return float(temperature)
+    return None
+
+
+class _Relax:
+    """Hard (``t is None``) or smooth (temperature ``t > 0``) versions of the node's tests."""
+
+    def __init__(self, t=None):
+        self.kind = "hard" if t is None else "soft"
+        self.t = None if t is None else _f(t)
+
+    def _select(self, soft_fn, hard_fn):
+        return hard_fn() if self.kind == "hard" else soft_fn()
+
+    def gate(self, hard, margin, unit):
+        """1 where the test holds (``margin > 0`` inside), 0 outside; logistic when smooth."""
+        return self._select(lambda: jax.nn.sigmoid(margin / (self.t * unit)),
+                            lambda: hard.astype(margin.dtype))
+
+    def band(self, x, half, unit):
+        """``|x| <= half``: a product of two logistic edges when smooth."""
+        def soft():
+            w = self.t * unit
+            return jax.nn.sigmoid((half - x) / w) * jax.nn.sigmoid((half + x) / w)
+        return self._select(soft, lambda: (jnp.abs(x) <= half).astype(x.dtype))
+
+    def abs(self, x, unit):
+        def soft():
+            w = self.t * unit
+            return jnp.sqrt(x * x + w * w) - w  # 0 at 0, within w of |x|
+        return self._select(soft, lambda: jnp.abs(x))
+
+    def clip1(self, x):
+        """``clip(x, -1, 1)``; smooth: soft min with 1 then soft max with -1 (stable for huge x)."""
+        def soft():
+            t = self.t
+            y = 1.0 - t * jax.nn.softplus((1.0 - x) / t)
+            return -1.0 + t * jax.nn.softplus((y + 1.0) / t)
+        return self._select(soft, lambda: jnp.clip(x, -1.0, 1.0))
+
+
+def _safe_inv(r):
+    """``1/r`` with ``|r| < 1/INV_R_MAX`` treated as ``+-1/INV_R_MAX`` (``r == 0`` -> +cap)."""
+    small = jnp.abs(r) < 1.0 / INV_R_MAX
+    r_safe = jnp.where(small, 1.0, r)
+    return jnp.where(small, jnp.where(r < 0, -INV_R_MAX, INV_R_MAX), 1.0 / r_safe)
+
+
+def _safe_norm2(x, y):
+    """``sqrt(x^2 + y^2)`` with a finite (zero) derivative at the origin."""
+    n2 = x * x + y * y
+    pos = n2 > 0
+    return jnp.where(pos, jnp.sqrt(jnp.where(pos, n2, 1.0)), 0.0)
+
+
+def _pad(params, r, rx, ry, c, relax=None):
+    """Step 2's padding; exact when ``relax`` is None."""
+    pad = _f(params.dist_thre_padding)
+    if relax is None:
+        zone = jnp.abs(ry) <= PAD_ZONE
+        front = c >= 0
+        return jnp.where(zone & front, r - (pad + PAD_FRONT_EXTRA), jnp.where(zone, r - pad, r))
+    zone = relax.band(ry, PAD_ZONE, 1.0)
+    front = relax.gate(c >= 0, c, 1.0)
+    return r - zone * (pad + PAD_FRONT_EXTRA * front)
+
+
+# --------------------------------------------------------------------------- the scan
+
+def prepare_scan(params, ranges, angles) -> ScanFeatures:
+    """Everything of one tick that depends only on the scan (onboard.md steps 2-3, spin, alarm).
+
+    Args:
+      params: :class:`pure_jax.params.ControllerParams` (only ``dist_thre_padding`` is read).
+      ranges: (N,) m, raw; NaN, +-inf, 0 and negative values allowed.
+      angles: (N,) rad, robot frame.
+    """
+    ranges = _f(ranges)
+    angles = _f(angles)
+    if ranges.shape[-1] == 0:  # no beam at all: one NaN beam is the same empty scan
+        ranges = jnp.full((1,), jnp.nan, ranges.dtype)
+        angles = jnp.zeros((1,), angles.dtype)
+    c = jnp.cos(angles)
+    s = jnp.sin(angles)
+
+    valid = jnp.isfinite(ranges)
+    r = jnp.where(valid, ranges, NO_POINT)
+    rx = c * r
+    ry = s * r
+    r_pad = _pad(params, r, rx, ry, c)
+    inv_r_pad = _safe_inv(r_pad)
+    fb_strip = valid & (jnp.abs(ry) <= FB_STRIP)
+    lr_strip = valid & (jnp.abs(rx) <= LR_STRIP)
+    empty = jnp.all(jnp.isnan(ranges))
+    c_fb = jnp.where(fb_strip, c, 0.0)
+    s_lr = jnp.where(lr_strip, s, 0.0)
+
+    # Spin samples: |ry| of beams with 0.1 < rx < 0.4 or -0.4 < rx < -0.1 and padded r < 7.
+    lo, hi = SPIN_RX
+    ok = valid & (r_pad < NO_POINT)
+    ahead = (rx > lo) & (rx < hi)
+    behind = (rx > -hi) & (rx < -lo)
+    cw = ok & ((ahead & (s < 0)) | (behind & (s > 0)))    # front-right, back-left
+    ccw = ok & ((ahead & (s > 0)) | (behind & (s < 0)))   # the mirrored pairs
+    ary = jnp.abs(ry)
+    spin_d_cw = jnp.min(jnp.where(cw, ary, NO_POINT))
+    spin_d_ccw = jnp.min(jnp.where(ccw, ary, NO_POINT))
+
+    # The alarm's critical point: smallest padded range over the raw beams (IEEE, as the
+    # node: NaN never compares smaller, +inf is not below 7, -inf is). No gradient.
+    raw = jax.lax.stop_gradient(ranges)
+    raw_pad = _pad(params, raw, c * raw, s * raw, c)
+    cand = jnp.where(jnp.isnan(raw_pad), jnp.inf, raw_pad)
+    i = jnp.argmin(cand)
+    has = cand[i] < NO_POINT
+    crit_d = jnp.where(has, cand[i], NO_POINT)
+    crit_a = jnp.where(has, jax.lax.stop_gradient(angles)[i], 0.0)
+
+    return ScanFeatures(c=c, s=s, r=r, rx=rx, ry=ry, valid=valid, r_pad=r_pad, inv_r_pad=inv_r_pad,
+                        c_fb=c_fb, s_lr=s_lr,
+                        fb_strip=fb_strip, lr_strip=lr_strip, empty=empty,
+                        spin_d_cw=spin_d_cw, spin_d_ccw=spin_d_ccw, crit_d=crit_d, crit_a=crit_a)
+
+
+# --------------------------------------------------------------------------- one tick
+
+def _spin_scale(params, feat, uz, M):
+    up = _f(params.spin_thre_upper)
+    lo = _f(params.spin_thre_lower)
+    den = up - lo
+    degenerate = den == 0
+    den_safe = jnp.where(degenerate, 1.0, den)
+
+    def scale(d):
+        ratio = jnp.where(degenerate, 0.0, jnp.clip((d - lo) / den_safe, 0.0, 1.0))
+        return jnp.where(d <= up, ratio, 1.0)
+
+    big = jnp.abs(uz) > SPIN_GATE * M
+    return jnp.where(big & (uz < 0), scale(feat.spin_d_cw),
+                     jnp.where(big & (uz > 0), scale(feat.spin_d_ccw), 1.0))
+
+
+def _alarm(params, feat, ux, uy, M):
+    """The alarm volume (0 when silent); exact, carries no gradient."""
+    sg = jax.lax.stop_gradient
+    ux, uy, M = sg(ux), sg(uy), sg(M)
+    up = sg(_f(params.alarm_thre_upper))
+    lo = sg(_f(params.alarm_thre_lower))
+    vmax = sg(_f(params.alarm_volume))
+    dc, ac = feat.crit_d, feat.crit_a
+    front = (jnp.abs(jnp.sin(ac) * dc) <= FB_STRIP) & (jnp.cos(ac) * ux > 0)
+    side = (jnp.abs(jnp.cos(ac) * dc) <= LR_STRIP) & (jnp.sin(ac) * uy > 0)
+    up = jnp.where(front, up * (jnp.abs(ux / M) + 1.2), jnp.where(side, up * (4.0 * jnp.abs(uy / M) + 1.0), up))
+    vol = jnp.clip((up - dc) / (up - lo), 0.0, vmax)  # +-inf clip to the ends; NaN stays NaN
+    return jnp.where(vol > ALARM_SOUNDS, vol, 0.0)    # NaN > 0.05 is false: silent
+
+
+def tick_prepared(params, state: ControllerState, features: ScanFeatures, usr, odom, mode,
+                  override=False, temperature=0.0):
+    """One control tick from a prepared scan; see :func:`tick`.
+
+    A Python-number temperature traces one form only (exact at 0, smooth above). A traced
+    temperature traces both and selects with ``jnp.where(T > 0, smooth, exact)``: the exact
+    branch is the very computation of the static ``T == 0`` path, and the smooth one runs
+    at a safe temperature (1) when unused, so gradients at ``T == 0`` are finite.
+    """
+    static = _static_temperature(temperature)
+    if static is not None:
+        relax = _Relax(None if static <= 0.0 else static)
+        return _tick(params, state, features, usr, odom, mode, override, relax)
+    t = _f(temperature)
+    on = t > 0
+    hard = _tick(params, state, features, usr, odom, mode, override, _Relax(None))
+    soft = _tick(params, state, features, usr, odom, mode, override, _Relax(jnp.where(on, t, 1.0)))
+    return jax.tree.map(lambda a, b: jnp.where(on, a, b), soft, hard)
+
+
+def _strip_sums_beams(params, feat, thr, ux, uy, M, relax):
+    """Beam by beam (hard or smooth): (sum_x c d^2, nx, sum_y s d^2, ny) over the gated beams."""
+    if relax.kind == "hard":
+        r_pad, inv_r = feat.r_pad, feat.inv_r_pad
+    else:
+        r_pad = _pad(params, feat.r, feat.rx, feat.ry, feat.c, relax)
+        inv_r = _safe_inv(r_pad)
+    valid = feat.valid.astype(r_pad.dtype)
+    part = valid * relax.gate(r_pad <= thr, thr - r_pad, 1.0)
+    d = inv_r - 1.0 / thr
+    d2 = d * d
+    in_fb = relax._select(lambda: relax.band(feat.ry, FB_STRIP, 1.0), lambda: feat.fb_strip.astype(d2.dtype))
+    in_lr = relax._select(lambda: relax.band(feat.rx, LR_STRIP, 1.0), lambda: feat.lr_strip.astype(d2.dtype))
+    cux = feat.c * ux
+    suy = feat.s * uy
+    gx = part * in_fb * relax.gate(cux > 0, cux, M)
+    gy = part * in_lr * relax.gate(suy > 0, suy, M)
+    return jnp.sum(gx * feat.c * d2), jnp.sum(gx), jnp.sum(gy * feat.s * d2), jnp.sum(gy)
+
+
+def _strip_sums_exact(feat, thr, ux, uy):
+    """The exact strip sums, lean: four arrays read per beam (the closed loop's hot path).
+
+    ``c_fb`` is c inside the front/back strip and 0 outside, so ``c_fb * ux > 0`` is the strip
+    test and the sign gate at once (likewise ``s_lr * uy``); validity is inside both.
+    """
+    part = feat.r_pad <= thr
+    d = feat.inv_r_pad - 1.0 / thr
+    d2 = d * d
+    gx = part & (feat.c_fb * ux > 0)
+    gy = part & (feat.s_lr * uy > 0)
+    zero = jnp.zeros_like(d2)
+    return (jnp.sum(jnp.where(gx, feat.c_fb * d2, zero)), jnp.sum(gx.astype(d2.dtype)),
+            jnp.sum(jnp.where(gy, feat.s_lr * d2, zero)), jnp.sum(gy.astype(d2.dtype)))
+
+
+def _tick(params, state, features, usr, odom, mode, override, relax, direct=False):
+    feat = features
+    usr = _f(usr)
+    odom = _f(odom)
+    ux, uy, uz = usr[0], usr[1], usr[2]
+    br = _f(params.ball_radius)
+    M = _f(params.max_speed) / br
+    vx = odom[0] / br
+    vy = odom[1] / br
+    eta = _f(params.eta)
+    zeta = _f(params.zeta)
+    eps = _f(params.epsilon)
+    fb = _f(params.FB_coef)
+    lr = _f(params.LR_coef)
+    old = _f(state.old)
+
+    # 1. speed-scaled influence radius
+    s_norm = _safe_norm2(vx, vy) / M
+    thr = _f(params.dist_thre_upper) * (s_norm + 0.5)
+
+    # 2-3. padded range, participation, strips, magnitudes: fx = sum c * (-FB_coef * m),
+    # m = eta * d2, d = 1/r - 1/thr, over the beams taking part in each strip
+    if relax.kind == "hard" and not direct:
+        sum_x, nx, sum_y, ny = _strip_sums_exact(feat, thr, ux, uy)
+    else:
+        sum_x, nx, sum_y, ny = _strip_sums_beams(params, feat, thr, ux, uy, M, relax)
+    fx = -fb * eta * sum_x
+    fy = -lr * eta * sum_y
+
+    # 4. average (N + 1) and saturate
+    fx = relax.clip1(fx / (nx + 1.0))
+    fy = relax.clip1(fy / (ny + 1.0))
+
+    # 5. ideal command
+    ix = ux + fx * relax.abs(ux, M)
+    iy = uy + fy * relax.abs(uy, M)
+
+    # 6. speed-tracking cascade: never accelerate
+    def cascade(z, v, i):
+        same = relax.gate(v * i > 0, v * i, M * M)
+        slower = relax.gate(jnp.abs(v) < jnp.abs(i), relax.abs(i, M) - relax.abs(v, M), M)
+        z_eff = z * (1.0 - same * slower)
+        return i - z_eff * (v - i)
+
+    cx = cascade(fb * zeta, vx, ix)
+    cy = cascade(lr * zeta, vy, iy)
+
+    # 7. low-pass
+    sx = cx - eps * (cx - old[0])
+    sy = cy - eps * (cy - old[1])
+
+    # 8. spin
+    uz_out = uz * _spin_scale(params, feat, uz, M)
+
+    # modes, empty scan, override
+    mode = jnp.asarray(mode)
+    assist = (mode == 2) | (mode == 3)
+    passthru = (~assist) | feat.empty | jnp.asarray(override, dtype=bool)
+    u2 = jnp.stack([ux, uy])
+    ideal = jnp.where(passthru, u2, jnp.stack([ix, iy]))
+    corrected = jnp.where(passthru, u2, jnp.stack([cx, cy]))
+    smoothed = jnp.where(passthru, u2, jnp.stack([sx, sy]))
+    vel = jnp.where(passthru, usr, jnp.stack([sx, sy, uz_out]))
+    alarm_on = (mode == 1) | (mode == 3)
+    alarm = jnp.where(alarm_on, _alarm(params, feat, ux, uy, M), 0.0)
+
+    def no_nan(x):
+        return jnp.where(jnp.isnan(x), 0.0, x)
+
+    new_old = jnp.where(jnp.isfinite(smoothed), smoothed, 0.0)
+    out = TickOutput(vel_cmd=no_nan(vel), force_ideal=no_nan(ideal), force_corrected=no_nan(corrected),
+                     force_smoothed=no_nan(smoothed), alarm=no_nan(alarm))
+    return ControllerState(old=new_old), out
+
+
+def tick(params, state: ControllerState, ranges, angles, usr, odom, mode, override=False,
+         temperature=0.0):
+    """One control tick of the node (onboard.md), ``= tick_prepared(prepare_scan(...))``.
+
+    Args:
+      params: :class:`pure_jax.params.ControllerParams` (scalars, or traced).
+      state: :class:`ControllerState` (the node's memory).
+      ranges, angles: (N,) the latest scan (m, rad, robot frame); NaN/inf beams allowed.
+      usr: (3,) the rider's command (ux, uy, uz), rad/s of the ball.
+      odom: (2,) measured velocity, m/s, robot frame (divided by ball_radius inside).
+      mode: smc_mode 0..3 (int, may be traced).
+      override: the rider's override held (bool, may be traced).
+      temperature: 0 for the exact node, > 0 for the smooth relaxation (may be traced).
+
+    Returns:
+      ``(new_state, TickOutput)``.
+    """
+    feat = prepare_scan(params, ranges, angles)
+    return tick_prepared(params, state, feat, usr, odom, mode, override, temperature)

@@ -1,0 +1,324 @@
+"""The rider as a driver: route following, braking, delay, noise, torso control.
+
+One rider, unbatched; ``jit``/``vmap``-able; smooth where it is natural (soft mins, soft
+saturations) and finite always. Per control tick :func:`act`:
+
+1. **Progress** along the route polyline: the nearest point of the part of the route
+   between the last progress ``s`` and ``s + PROGRESS_WINDOW`` (monotone by construction;
+   the last segment extends past the route's end so the rider rides on over the finish).
+2. **Pursuit**: carrot at arc length ``s + 0.15 m + preview * |v|``. Direction ``d`` =
+   the carrot offset with its cross-track part (w.r.t. the route tangent) weighted by
+   ``steering_gain`` (1 = pure pursuit), normalised. The robot is driven
+   omnidirectionally along ``d``; heading is handled separately (step 6).
+3. **Speed**: ``v = softmin(preferred_speed, v_turn_i..., v_obs)`` (temperature 0.03 m/s).
+   Each route corner i (turn angle theta_i, at arc distance d_i ahead) allows
+   ``sqrt(v_c^2 + 2 decel (d_i - lookahead) / brake_judgement)`` (soft relu) with ``v_c =
+   sqrt(lat_accel * 0.4 m / (2 sin(theta_i / 2)))`` (the corner taken on that radius; the
+   turn starts when the carrot reaches the corner); 0.2 m past a corner its limit lifts at
+   4 (m/s)/m. The nearest box ahead (inside a 0.2 m half-width
+   strip along ``d``, up to 7 m) at distance D allows ``sqrt(2 decel (D - 0.4 m) /
+   brake_judgement)``. brake_judgement < 1 (braking distance under-estimated) brakes late.
+4. **Reaction delay**: the desired world velocity passes through a cascade of 4 first-order
+   lags of ``reaction_delay / 4`` each (an Erlang delay whose mean is reaction_delay; a few
+   numbers of state instead of a sample buffer, so reverse-mode rollouts stay small).
+   The delayed value in the robot frame is the rider's ``intent``.
+5. **Lean**: ``cmd = intent + w * feedback_gain * (intent - vel_robot)`` per robot axis,
+   ``w = 1 - compliance`` where the robot is slower than intended (a non-compliant rider
+   leans harder, fighting the shared controller's counter-lean; a compliant one yields)
+   and ``w = 1`` where it is faster (everyone leans back when going too fast); the split
+   is a sigmoid of ``err * intent / (0.05 m/s)^2``. Desired lean =
+   ``cmd / max_speed * lean_full`` where ``lean_full`` is the lean giving a full command
+   under the rider's TES ranges (IMU and seat channels fused, static seat moment
+   ``m g d sin(lean)``), soft-limited to 0.9 of half the ROM per axis. The torso torque
+   is the torque that holds the current lean against the trunk model of the physics
+   (``k lean - m g d sin(tilt + lean)``: passive stiffness k = 2 m g d, m = 0.58 weight,
+   d = 0.25 height, see profile.trunk_model) plus a PD toward the desired lean
+   (bandwidth torso_wn, total damping ratio 0.9 with the passive damping), plus
+   Ornstein-Uhlenbeck noise (SD ``jitter`` Nm, 0.3 s), soft-saturated at the max moments
+   (sagittal for pitch, frontal for roll): never above them. Sign convention (as in
+   dynamics.plane): a positive torso torque pushes the lean (pitch forward, roll left)
+   positive; seat moment = k lean + c lean_rate - torque.
+6. **Heading**: the rider twists to turn the robot's heading toward ``d``:
+   ``az = softsat(yaw_gain * heading_error)``, twist_deg = -az * (yaw range of that side),
+   first-order lag ``reaction_delay + 0.2`` s. Positive twist = to the right (clockwise),
+   see :mod:`pure_jax.rider.mapping`.
+"""
+from __future__ import annotations
+
+from typing import Any, NamedTuple
+
+import jax
+import jax.numpy as jnp
+
+from pure_jax.params import LIVE_PARAMS
+from pure_jax.rider.profile import RiderProfile, TesRanges, tes_ranges, torso_inertia, trunk_model
+
+PROGRESS_WINDOW = 0.5      # m of route searched ahead of the last progress per tick
+CARROT_MIN = 0.15          # m, lookahead at standstill
+CORNER_RADIUS_SCALE = 0.4  # m: a corner of turn angle theta is taken on radius 0.4/(2 sin(theta/2))
+CORNER_PASSED = 0.2        # m past a corner before its limit starts to lift
+CORNER_RECOVERY = 4.0      # (m/s)/m: how fast the limit lifts afterwards
+PERCEPTION_HALF_WIDTH = 0.2  # m, strip along the travel direction that counts as "ahead"
+PERCEPTION_RANGE = 7.0     # m
+STOP_MARGIN = 0.4          # m, robot radius 0.30 + 0.10 the rider wants to stop short by
+APPROACH_CROSSOVER = 0.5   # gain x delay of the final approach to a stop
+MAX_BACK_OFF = 0.1         # m/s, the most a rider backs away from a box they overshot
+SPEED_SOFTMIN = 0.03       # m/s, temperature of the soft minimum of the speed limits
+N_LAG = 4                  # stages of the reaction-delay cascade
+NOISE_TAU = 0.3            # s, correlation time of the torso noise
+FEEDBACK_SPLIT = 0.05      # m/s, smoothness of the slower/faster split of the speed feedback
+TORSO_DAMPING = 0.9        # damping ratio of the torso under the rider's control (passive included)
+LEAN_ROM_FRACTION = 0.9    # desired lean soft-limited to 0.9 of half the ROM
+TWIST_LAG_EXTRA = 0.2      # s
+DEFAULT_MAX_SPEED = LIVE_PARAMS["max_speed"].default
+_TINY = 1e-9
+
+
+class RiderState(NamedTuple):
+    progress: Any       # () m of arc length along the route, monotone
+    lag: Any            # (N_LAG, 2) world-frame desired velocity through the delay cascade
+    noise: Any          # (2,) Nm, OU torso torque noise (pitch, roll)
+    twist: Any          # () deg, current torso twist (positive right)
+    intent: Any         # (2,) m/s robot frame: the delayed desired velocity (diagnostic)
+    target_speed: Any   # () m/s: the undelayed speed the rider wants now (diagnostic)
+    desired_lean: Any   # (2,) rad (pitch, roll) the torso is steered to (diagnostic)
+
+
+class RiderAction(NamedTuple):
+    torso_torque: Any   # (2,) Nm (pitch, roll), the rider's muscle torque on the torso
+    twist_deg: Any      # () deg, torso twist (positive right / clockwise)
+
+
+# ---------------------------------------------------------------- smooth helpers
+def _norm(v):
+    return jnp.sqrt(jnp.sum(v * v, axis=-1) + _TINY)
+
+
+def _relu_s(x, scale=0.02):
+    """Smooth max(x, 0): 0.5 (x + sqrt(x^2 + scale^2)) (no transcendental)."""
+    return 0.5 * (x + jnp.sqrt(x * x + scale * scale))
+
+
+def softsat(x):
+    """Smooth saturation to (-1, 1): x / (1 + x^4)^(1/4), near-identity below ~0.5."""
+    x = jnp.clip(x, -1e3, 1e3)  # no overflow of x^4
+    return x / jnp.power(1.0 + x ** 4, 0.25)
+
+
+def _softmin(v, tau):
+    return -tau * jax.nn.logsumexp(-v / tau)
+
+
+def _rot(yaw, v):
+    """Rotates 2-vector v by angle yaw."""
+    c, s = jnp.cos(yaw), jnp.sin(yaw)
+    return jnp.stack([c * v[0] - s * v[1], s * v[0] + c * v[1]])
+
+
+# ---------------------------------------------------------------- route geometry
+class _Route(NamedTuple):
+    a: Any        # (S, 2) segment starts
+    dir: Any      # (S, 2) unit directions (0 for empty / padding)
+    cum: Any      # (S + 1,) arc length at each vertex
+    valid: Any    # (S,) bool
+    last: Any     # () int32 index of the last valid segment (0 if none)
+
+
+def _route(course) -> _Route:
+    pts = jnp.asarray(course.route, jnp.float32)
+    n = jnp.asarray(course.route_len, jnp.int32)
+    a, b = pts[:-1], pts[1:]
+    vec = b - a
+    length = jnp.sqrt(jnp.sum(vec * vec, axis=-1))
+    idx = jnp.arange(a.shape[0])
+    valid = (idx < n - 1) & (length > 1e-6)
+    length = jnp.where(valid, length, 0.0)
+    d = jnp.where(valid[:, None], vec / jnp.maximum(length, 1e-6)[:, None], 0.0)
+    cum = jnp.concatenate([jnp.zeros(1, jnp.float32), jnp.cumsum(length)])
+    last = jnp.max(jnp.where(valid, idx, 0))
+    return _Route(a, d, cum, valid, last)
+
+
+def _segment_at(r: _Route, s):
+    # the valid segment whose start is the last one at or before s
+    starts = jnp.where(r.valid & (r.cum[:-1] <= s), jnp.arange(r.a.shape[0]), -1)
+    i = jnp.max(starts)
+    first = jnp.argmax(r.valid)
+    return jnp.where(i < 0, first, i)
+
+
+def _point_at(r: _Route, s):
+    i = _segment_at(r, s)
+    return r.a[i] + r.dir[i] * (s - r.cum[i]), r.dir[i]
+
+
+def _project(r: _Route, p, s_prev, window):
+    """Arc length of the nearest route point in [s_prev, s_prev + window]."""
+    idx = jnp.arange(r.a.shape[0])
+    lo = jnp.maximum(r.cum[:-1], s_prev)
+    hi = jnp.where(idx == r.last, s_prev + window, jnp.minimum(r.cum[1:], s_prev + window))
+    ok = r.valid & (lo <= hi)
+    s = jnp.clip(r.cum[:-1] + jnp.sum((p - r.a) * r.dir, axis=-1), lo, hi)
+    q = r.a + r.dir * (s - r.cum[:-1])[:, None]
+    dist = jnp.where(ok, jnp.sum((p - q) ** 2, axis=-1), jnp.inf)
+    best = jnp.argmin(dist)
+    return jnp.where(jnp.any(ok), s[best], s_prev)
+
+
+def _corner_limits(r: _Route, s, lookahead, profile):
+    """Speed allowed now by each corner of the route (m/s), (S-1,).
+
+    The rider wants to be at the corner's speed when the turn starts, i.e. when the
+    carrot (``lookahead`` ahead) reaches the corner.
+    """
+    d0, d1 = r.dir[:-1], r.dir[1:]
+    ok = r.valid[:-1] & r.valid[1:]
+    chord = jnp.sqrt(jnp.sum((d1 - d0) ** 2, axis=-1) + 1e-12)   # 2 sin(theta / 2)
+    vc2 = profile.lat_accel * CORNER_RADIUS_SCALE / (jnp.where(ok, chord, 0.0) + 1e-3)
+    dist = r.cum[1:-1] - s
+    v = (jnp.sqrt(vc2 + 2.0 * profile.decel * _relu_s(dist - lookahead) / profile.brake_judgement)
+         + CORNER_RECOVERY * _relu_s(-dist - CORNER_PASSED))
+    return jnp.where(ok, v, 10.0)
+
+
+def _box_ahead(course, pos, d):
+    """Distance along unit ``d`` to the nearest box in the strip |lateral| <= w (7 m if none).
+
+    A slab test of the ray from ``pos`` against each box grown, in its own axes, by the
+    strip's half-width (the bounding box of box + strip cross-section); 0 when inside.
+    """
+    w = PERCEPTION_HALF_WIDTH
+    c = jnp.asarray(course.box_center, jnp.float32)
+    h = jnp.asarray(course.box_half, jnp.float32)
+    yaw = jnp.asarray(course.box_yaw, jnp.float32)
+    mask = jnp.asarray(course.box_mask, bool)
+    cy, sy = jnp.cos(yaw), jnp.sin(yaw)
+    rel = pos - c
+    o = jnp.stack([rel[:, 0] * cy + rel[:, 1] * sy, -rel[:, 0] * sy + rel[:, 1] * cy], -1)  # (B, 2)
+    dl = jnp.stack([d[0] * cy + d[1] * sy, -d[0] * sy + d[1] * cy], -1)                    # (B, 2)
+    grow = h + w * jnp.abs(dl[:, ::-1])        # |n_local| = |(-dl_y, dl_x)|
+    small = jnp.abs(dl) < 1e-6
+    inv = 1.0 / jnp.where(small, 1e-6, dl)
+    t1 = (-grow - o) * inv
+    t2 = (grow - o) * inv
+    inside_slab = jnp.abs(o) <= grow
+    lo = jnp.where(small, jnp.where(inside_slab, -jnp.inf, jnp.inf), jnp.minimum(t1, t2))
+    hi = jnp.where(small, jnp.where(inside_slab, jnp.inf, -jnp.inf), jnp.maximum(t1, t2))
+    t_near = jnp.max(lo, axis=1)
+    t_far = jnp.min(hi, axis=1)
+    hit = mask & (t_near <= t_far) & (t_far >= 0.0)
+    dist = jnp.where(hit, jnp.maximum(t_near, 0.0), PERCEPTION_RANGE)
+    return jnp.minimum(jnp.min(dist, initial=PERCEPTION_RANGE), PERCEPTION_RANGE)
+
+
+# ---------------------------------------------------------------- the rider
+def full_lean(profile: RiderProfile, ranges: TesRanges):
+    """Lean (rad) that gives a full command under ``ranges`` (both channels, linearised)."""
+    _, _, mgd = torso_inertia(profile)
+    lean_imu = jnp.deg2rad(jnp.maximum(ranges.imu_deg, 0.1))
+    lean_fss = jnp.arcsin(jnp.clip(ranges.fss_Nm / mgd, 1e-3, 0.99))
+    f = ranges.cmd_fuse
+    return 1.0 / ((1.0 - f) / lean_imu + f / lean_fss)
+
+
+def init_rider(profile: RiderProfile, course) -> RiderState:
+    """At rest at the course start, progress = the start's projection onto the route."""
+    r = _route(course)
+    start = jnp.asarray(course.start, jnp.float32)[:2]
+    s0 = _project(r, start, jnp.float32(0.0), r.cum[-1] + 1e3)
+    z2 = jnp.zeros(2, jnp.float32)
+    return RiderState(progress=jnp.asarray(s0, jnp.float32), lag=jnp.zeros((N_LAG, 2), jnp.float32),
+                      noise=z2, twist=jnp.float32(0.0), intent=z2, target_speed=jnp.float32(0.0),
+                      desired_lean=z2)
+
+
+def act(profile: RiderProfile, rs: RiderState, obs, course, key, dt,
+        max_speed=DEFAULT_MAX_SPEED, ranges: TesRanges | None = None):
+    """One control tick of the rider: (new RiderState, RiderAction).
+
+    ``max_speed`` (m/s) is the node's max_speed the rider learned the lean scale under
+    (default the node's 1.0); ``ranges`` the TES ranges in use (default tes_ranges(profile)).
+    """
+    if ranges is None:
+        ranges = tes_ranges(profile)
+    dt = jnp.asarray(dt, jnp.float32)
+    pos = jnp.asarray(obs.pos, jnp.float32)
+    yaw = jnp.asarray(obs.yaw, jnp.float32)
+    vel = jnp.asarray(obs.vel, jnp.float32)
+    speed = _norm(vel)
+
+    # 1-2. progress and pursuit
+    r = _route(course)
+    s = jnp.maximum(_project(r, pos, rs.progress, PROGRESS_WINDOW), rs.progress)
+    _, tangent = _point_at(r, s)
+    lookahead = CARROT_MIN + profile.preview * speed
+    carrot, _ = _point_at(r, s + lookahead)
+    off = carrot - pos
+    along = jnp.sum(off * tangent)
+    normal = jnp.stack([-tangent[1], tangent[0]])
+    across = jnp.sum(off * normal)
+    dvec = along * tangent + profile.steering_gain * across * normal
+    dvec = jnp.where(jnp.sum(tangent * tangent) > 0.5, dvec, off)
+    d = dvec / _norm(dvec)
+
+    # 3. speed
+    v_turn = _corner_limits(r, s, lookahead, profile)
+    gap = _box_ahead(course, pos, d) - STOP_MARGIN
+    # signed smooth sqrt: ~sqrt(2 a gap / bj) ahead of the stop point, negative (back off) past it
+    # near the stop point the approach gain is APPROACH_CROSSOVER / reaction_delay (a rider
+    # adapts the gain to the delay, as in the crossover model), so the stop does not ring
+    k2 = 2.0 * profile.decel / profile.brake_judgement
+    eps = jnp.clip(k2 * (profile.reaction_delay / APPROACH_CROSSOVER) ** 2, 0.01, 1.0)
+    v_obs = jnp.sqrt(k2) * gap / jnp.sqrt(jnp.abs(gap) + eps)
+    limits = jnp.concatenate([jnp.stack([profile.preferred_speed, v_obs]), v_turn])
+    v_target = _relu_s(_softmin(limits, SPEED_SOFTMIN) + MAX_BACK_OFF) - MAX_BACK_OFF
+    desired_world = v_target * d
+
+    # 4. reaction delay (Erlang cascade)
+    alpha = 1.0 - jnp.exp(-dt * N_LAG / jnp.maximum(profile.reaction_delay, 1e-3))
+    stages, prev = [], desired_world
+    for k in range(N_LAG):
+        prev = rs.lag[k] + alpha * (prev - rs.lag[k])
+        stages.append(prev)
+    lag = jnp.stack(stages)
+    intent = _rot(-yaw, lag[-1])
+
+    # 5. lean and torso torque
+    vel_robot = jnp.asarray(obs.vel_robot, jnp.float32)
+    err = intent - vel_robot
+    # slower than intended (err along intent): only the non-compliant share leans harder;
+    # faster than intended: every rider corrects (smooth split, 0.05 m/s scale)
+    slower = jax.nn.sigmoid(err * intent / FEEDBACK_SPLIT ** 2)
+    cmd = intent + (1.0 - profile.compliance * slower) * profile.feedback_gain * err
+    max_speed = jnp.asarray(max_speed, jnp.float32)
+    lean_full = full_lean(profile, ranges)
+    rom_half = jnp.deg2rad(0.5 * jnp.stack([profile.rom_sagittal_deg, profile.rom_frontal_deg]))
+    lean_max = LEAN_ROM_FRACTION * rom_half
+    lean_d = lean_max * softsat(cmd / max_speed * lean_full / lean_max)
+
+    k_noise, _ = jax.random.split(key)
+    a_n = jnp.exp(-dt / NOISE_TAU)
+    noise = a_n * rs.noise + profile.jitter * jnp.sqrt(1.0 - a_n * a_n) * jax.random.normal(k_noise, (2,))
+
+    tm = trunk_model(profile)
+    kp = tm.inertia * profile.torso_wn ** 2
+    kd = jnp.maximum(2.0 * TORSO_DAMPING * tm.inertia * profile.torso_wn - tm.damping, 0.0)
+    torso = jnp.asarray(obs.torso, jnp.float32)
+    torso_rate = jnp.asarray(obs.torso_rate, jnp.float32)
+    tilt = jnp.asarray(obs.tilt, jnp.float32)
+    hold = tm.stiffness * torso - tm.topple * jnp.sin(tilt + torso)   # holds the current lean
+    tau = hold + kp * (lean_d - torso) - kd * torso_rate + noise
+    max_m = jnp.stack([profile.moment_sagittal_Nm, profile.moment_frontal_Nm])
+    tau = max_m * softsat(tau / max_m)
+
+    # 6. heading
+    h = jnp.stack([jnp.cos(yaw), jnp.sin(yaw)])
+    err = jnp.arctan2(h[0] * d[1] - h[1] * d[0], jnp.sum(h * d))
+    az = softsat(profile.yaw_gain * err)
+    twist_target = -az * jnp.where(az > 0, ranges.yaw_left_deg, ranges.yaw_right_deg)
+    beta = 1.0 - jnp.exp(-dt / (profile.reaction_delay + TWIST_LAG_EXTRA))
+    twist = rs.twist + beta * (twist_target - rs.twist)
+
+    new = RiderState(progress=s, lag=lag, noise=noise, twist=twist, intent=intent,
+                     target_speed=v_target, desired_lean=lean_d)
+    return new, RiderAction(torso_torque=tau, twist_deg=twist)

@@ -1,0 +1,184 @@
+"""The robot's fused near-360-degree obstacle scan, simulated exactly against a course's boxes.
+
+``scan(course, pose, angles)`` casts one horizontal ray per beam from the robot centre, at
+``pose[2] + angles[i]`` in the world frame (beam angles are in the robot frame, as a laser scan
+message's), against every box (an oriented rectangle: the slab method in the box's frame) and
+returns the distance to the nearest box face. A beam that hits nothing within ``MAX_RANGE``
+reads ``MAX_RANGE`` (as ``pure-jax scan`` reports it). Padding boxes (``box_mask`` False) are
+ignored. A beam from a centre inside a box reads 0.
+
+It is branch-free with static shapes, jits and vmaps over riders and courses: the boxes are
+streamed in chunks of 8 (a loop of fused elementwise passes over the beams, a running min),
+with the slab test cross-multiplied so each beam-box pair costs one division and ~25 flops.
+float32 agrees with MuJoCo's float64 ``mj_ray`` to a few tens of micrometres at worst (beams
+grazing a face), typically under 1 micrometre. On 2 CPU cores a batch of 1024 scans of 360
+beams against 72 boxes takes ~10 ms (~100k scans/s).
+
+:func:`scan_local` is the closed loop's faster scan: only the k boxes nearest the robot, exact
+below a returned radius (what ``formats.md`` allows inside the loop: "a faster scan may skip
+what cannot change the controller's output").
+
+``beam_angles(n)`` follows the laser-scan convention: angle_min = -pi, angle_increment =
+2 pi / n, so beam i points at -pi + 2 pi i / n (beam n/2 straight ahead); the n beams cover
+the circle once without duplicating -pi and +pi.
+"""
+from __future__ import annotations
+
+import math
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+
+from pure_jax.errors import InputError
+
+MAX_RANGE = 7.0
+_TINY = 1e-9     # smallest direction component in a box frame
+_CHUNK = 8       # boxes per fused pass in scan
+
+
+def beam_angles(n_beams: int):
+    """(angle_min, angle_increment, angles (N,) float32) of an n-beam full-circle scan."""
+    n = int(n_beams)
+    if n < 1:
+        raise ValueError("n_beams must be >= 1")
+    angle_min, inc = -math.pi, 2.0 * math.pi / n
+    angles = jnp.asarray(angle_min + inc * np.arange(n), jnp.float32)
+    return angle_min, inc, angles
+
+
+def ray_box_distances(course, origin, dirs):
+    """(N, B) distance along each unit direction ``dirs`` (N, 2) from ``origin`` (2,) to each
+    box, ``inf`` on a miss or a masked box, 0 when the origin is inside the box. (All pairs at
+    once: for inspection and tests; :func:`scan` streams over the boxes instead.)"""
+    cb, sb, ox, oy = _box_frames(course, origin)
+    t = _slab(dirs[:, 0:1], dirs[:, 1:2], cb, sb, ox, oy, course.box_half[:, 0], course.box_half[:, 1],
+              course.box_mask)
+    return jnp.where(t < jnp.inf, t, jnp.inf)
+
+
+def _box_frames(course, origin):
+    """cos, sin of each box's yaw and the ray origin in each box's frame (B,) each."""
+    cb, sb = jnp.cos(course.box_yaw), jnp.sin(course.box_yaw)
+    rel = origin[None, :] - course.box_center
+    return cb, sb, cb * rel[:, 0] + sb * rel[:, 1], -sb * rel[:, 0] + cb * rel[:, 1]
+
+
+def _slab(dx, dy, cb, sb, ox, oy, hx, hy, mask, miss=jnp.inf):
+    """Entry distance of rays (dx, dy) into boxes (origin ox, oy in the box frame), ``miss`` on a miss.
+
+    The slab method with one division: with s the sign and a the size of the direction in the
+    box frame, the x slab is entered at nx / ax and left at fx / ax (nx = -hx - s ox,
+    fx = hx - s ox), likewise y; the ray hits when both exits lie ahead and each entry comes
+    before the other slab's exit, compared cross-multiplied (a > 0), and the hit distance is
+    the later entry, divided out once at the end.
+    """
+    lx = dx * cb + dy * sb
+    ly = -dx * sb + dy * cb
+    sx = jnp.where(lx < 0, -1.0, 1.0)
+    sy = jnp.where(ly < 0, -1.0, 1.0)
+    ax = jnp.maximum(jnp.abs(lx), _TINY)   # a direction parallel to a slab: a tiny size, never 0
+    ay = jnp.maximum(jnp.abs(ly), _TINY)
+    nx, fx = -hx - sx * ox, hx - sx * ox
+    ny, fy = -hy - sy * oy, hy - sy * oy
+    later_x = nx * ay >= ny * ax
+    hit = (nx * ay <= fy * ax) & (ny * ax <= fx * ay) & (fx >= 0) & (fy >= 0) & mask
+    t = jnp.maximum(jnp.where(later_x, nx, ny), 0.0) / jnp.where(later_x, ax, ay)
+    return jnp.where(hit, t, miss)
+
+
+def _stream_min(dx, dy, cb, sb, ox, oy, hx, hy, mask):
+    """min over boxes of the slab distance (MAX_RANGE on a miss), streaming: a loop over chunks
+    of _CHUNK boxes, each chunk one fused elementwise pass over the beams. (An all-pairs (N, B)
+    array and a reduce is several times slower on CPU: XLA materialises the array.)"""
+    nb = cb.shape[0]
+    nc = -(-nb // _CHUNK)
+    pad = nc * _CHUNK - nb
+
+    def chunks(x, fill):
+        return jnp.concatenate([x, jnp.full((pad,), fill, x.dtype)]).reshape(nc, _CHUNK)
+
+    cb, sb, ox, oy = chunks(cb, 1.0), chunks(sb, 0.0), chunks(ox, 0.0), chunks(oy, 0.0)
+    hx, hy, mask = chunks(hx, 0.0), chunks(hy, 0.0), chunks(mask, False)
+
+    def body(i, acc):
+        for j in range(_CHUNK):
+            acc = jnp.minimum(acc, _slab(dx, dy, cb[i, j], sb[i, j], ox[i, j], oy[i, j], hx[i, j], hy[i, j],
+                                         mask[i, j], MAX_RANGE))
+        return acc
+
+    return jax.lax.fori_loop(0, nc, body, jnp.full(dx.shape, MAX_RANGE, jnp.float32))
+
+
+def _dirs(pose, angles):
+    a = pose[2] + jnp.asarray(angles, jnp.float32)
+    return jnp.cos(a), jnp.sin(a)
+
+
+def scan(course, pose, angles):
+    """Ranges (N,) from the robot at ``pose`` (x, y, yaw) along beam ``angles`` (N,, robot frame):
+    the exact distance to the nearest box, ``MAX_RANGE`` where nothing lies within it."""
+    pose = jnp.asarray(pose, jnp.float32)
+    dx, dy = _dirs(pose, angles)
+    cb, sb, ox, oy = _box_frames(course, pose[:2])
+    return _stream_min(dx, dy, cb, sb, ox, oy, course.box_half[:, 0], course.box_half[:, 1], course.box_mask)
+
+
+def scan_local(course, pose, angles, k: int):
+    """The scan against only the ``k`` boxes nearest the robot: (ranges (N,), radius ()).
+
+    Every box left out lies at least ``radius`` from the robot centre (radius = the distance
+    to the nearest box left out; inf when the course has at most k boxes), so every range
+    below ``radius`` is exactly what :func:`scan` gives, and beams that would read ``radius``
+    or more read ``MAX_RANGE``. For a consumer that ignores obstacles beyond an influence
+    radius r (the onboard controller does), ``radius >= r`` makes its output identical to
+    the full scan's; the cost is k boxes instead of all B.
+    """
+    from pure_jax.world.collisions import box_distance  # noqa: PLC0415
+
+    pose = jnp.asarray(pose, jnp.float32)
+    nb = course.box_mask.shape[0]
+    if k >= nb:
+        return scan(course, pose, angles), jnp.asarray(jnp.inf, jnp.float32)
+    dist, _ = box_distance(course, pose[:2])          # masked boxes: 1000 m
+    neg, idx = jax.lax.top_k(-dist, k + 1)
+    radius = jnp.where(course.box_mask[idx[k]], -neg[k], jnp.inf)
+    idx = idx[:k]
+    sub = course._replace(box_center=course.box_center[idx], box_half=course.box_half[idx],
+                          box_yaw=course.box_yaw[idx], box_mask=course.box_mask[idx])
+    r = scan(sub, pose, angles)
+    return jnp.where(r < radius, r, MAX_RANGE), radius
+
+
+def add_noise(key, ranges, sigma, dropout):
+    """Gaussian range noise of std ``sigma`` (m) on beams that returned (< MAX_RANGE), kept in
+    [0, MAX_RANGE], and each beam independently dropped (NaN) with probability ``dropout``."""
+    k1, k2 = jax.random.split(key)
+    noisy = ranges + sigma * jax.random.normal(k1, ranges.shape, ranges.dtype)
+    noisy = jnp.where(ranges < MAX_RANGE, jnp.clip(noisy, 0.0, MAX_RANGE), ranges)
+    drop = jax.random.uniform(k2, ranges.shape) < dropout
+    return jnp.where(drop, jnp.nan, noisy)
+
+
+_scan_jit = jax.jit(scan)
+
+
+def main(args) -> int:
+    """``pure-jax scan --course C --pose X Y YAW [--beams N] --json OUT.json`` (noise off)."""
+    from pure_jax.fileio import write_json
+    from pure_jax.world.course import load_course, to_course
+
+    beams = int(args.beams)
+    if beams < 1 or beams > 100_000:
+        raise InputError("--beams", "", f"must be between 1 and 100000, got {beams}")
+    pose = [float(v) for v in args.pose]
+    if not all(math.isfinite(v) for v in pose):
+        raise InputError("--pose", "", f"must be three finite numbers, got {args.pose}")
+    course = to_course(load_course(args.course))
+    angle_min, inc, angles = beam_angles(beams)
+    ranges = np.asarray(_scan_jit(course, jnp.asarray(pose, jnp.float32), angles), dtype=np.float64)
+    write_json(args.json, {"angle_min": angle_min, "angle_increment": inc,
+                           "ranges": [float(r) for r in ranges]})
+    hits = int(np.sum(ranges < MAX_RANGE))
+    print(f"wrote {args.json}: {beams} beams, {hits} within {MAX_RANGE:g} m, nearest {ranges.min():.3f} m")
+    return 0

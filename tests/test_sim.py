@@ -1,0 +1,64 @@
+"""The closed loop (pure_jax.sim): conversions and accounting worked by hand, and
+properties of the loop that follow from the spec (mode 0 passes the rider's command)."""
+import jax
+import jax.numpy as jnp
+import numpy as np
+import pytest
+
+from optimise import trials
+from pure_jax import params as P
+from pure_jax import sim
+from pure_jax.rider import profile as rider_profile
+from pure_jax.world import course as world_course
+
+
+def test_route_progress_by_hand():
+    spec = world_course.load_course("training")
+    c = world_course.to_course(spec, len(spec.boxes), 6)
+    c = c._replace(route=jnp.array([[0, 0], [2, 0], [2, 2], [2, 2], [2, 2], [2, 2]], jnp.float32),
+                   route_len=jnp.int32(3))
+    assert float(sim.route_length(c)) == pytest.approx(4.0, abs=1e-5)
+    # (2, 1) projects onto the second segment, 1 m along it: 2 + 1.
+    assert float(sim.route_progress(c, jnp.array([2.0, 1.0]))) == pytest.approx(3.0, abs=1e-5)
+    # (1, -0.5) projects onto the first segment at 1 m.
+    assert float(sim.route_progress(c, jnp.array([1.0, -0.5]))) == pytest.approx(1.0, abs=1e-5)
+
+
+def test_command_conversion_by_hand():
+    p = P.controller_params()
+    m = p.max_speed / p.ball_radius  # 8.749 rad/s
+    cmd = sim._command_from_controller(jnp.array([m, -m / 2, m / 4]), p)
+    # x, y: rad/s of the ball times its radius = m/s; spin: a quarter of full command.
+    np.testing.assert_allclose(np.asarray(cmd.vel), [1.0, -0.5], rtol=1e-6)
+    assert float(cmd.yaw_rate) == pytest.approx(sim.MAX_YAW_RATE / 4, rel=1e-6)
+
+
+@pytest.fixture(scope="module")
+def short_trials():
+    specs = [world_course.load_course("st_narrow"), world_course.load_course("zz_wide")]
+    courses = world_course.stack_courses(specs)
+    profiles = rider_profile.sample_population(jax.random.key(1), "all", 2)
+    table = trials.trial_table(2, 2, 1, (sim.MODE_NO_SC, sim.MODE_SC))
+    cfg = sim.SimConfig(max_seconds=4.0)
+    res = trials.run_trials(cfg, P.controller_params(), profiles, courses, table, seed=3, progress=False)
+    again = trials.run_trials(cfg, P.controller_params(), profiles, courses, table, seed=3, progress=False)
+    return table, res, again
+
+
+def test_mode_zero_passes_the_riders_command(short_trials):
+    table, res, _ = short_trials
+    no_sc = table.mode == sim.MODE_NO_SC
+    # onboard.md: mode 0 outputs usr unchanged, so the command is never altered.
+    assert np.all(res["intrusiveness"][no_sc] < 1e-5)
+    assert np.all(res["alarm_fraction"][no_sc] == 0)
+    assert np.all(res["intrusiveness"][~no_sc] > 1e-4)  # shared control does act on these courses
+
+
+def test_loop_is_finite_moves_forward_and_is_reproducible(short_trials):
+    _, res, again = short_trials
+    for k, v in res.items():
+        assert np.all(np.isfinite(v) | (k == "Tc") | (k == "min_clearance")), k
+        np.testing.assert_array_equal(v, again[k], err_msg=k)
+    assert np.all(res["diverged"] == 0)
+    assert np.all(res["progress"] > 0.3)  # riders get going within 4 s
+    assert np.all(res["sim_time"] <= 4.0 + 1e-4)
