@@ -1,0 +1,171 @@
+"""Planar ball + body + torso: equations of motion by Lagrangian mechanics (jax autodiff).
+
+Generalised coordinates of one plane (sagittal or frontal, in the robot frame):
+
+  q = (phi, theta, alpha)
+    phi    ball rotation angle (world); rolling without slip: ball centre x = r * phi
+    theta  body tilt from vertical (positive = top toward +x of the plane)
+    alpha  torso lean relative to the body (same sign)
+
+Points (horizontal, vertical) relative to the ball centre's start:
+  ball centre  (r phi, 0)
+  body COM     (r phi + l sin(theta), l cos(theta))              base + rider lower body
+  torso COM    (r phi + h sin(theta) + d sin(theta + alpha),
+                h cos(theta) + d cos(theta + alpha))              h: seat hinge, d: torso COM
+
+T = sum 1/2 m |p_dot|^2 + 1/2 I_ball phi_dot^2 + 1/2 I_body theta_dot^2
+    + 1/2 I_torso (theta_dot + alpha_dot)^2,    V = g * sum m * height.
+
+Generalised forces (virtual work):
+  motor torque tau between body and ball (+tau on the body, -tau on the ball):  (-tau, +tau, 0)
+  rider torque tau_r between seat and torso (relative coordinate):               (0, 0, tau_r)
+  trunk visco-elasticity:                                                        (0, 0, -k alpha - c alpha_dot)
+  horizontal force F at the base's COM (height l_base): x_F = r phi + l_base sin(theta)
+                                                        -> (F r, F l_base cos(theta), 0)
+
+M(q) q_ddot = Q + dL/dq - (d^2 L / dq_dot dq) q_dot, with M = d^2 L / dq_dot^2: by jax autodiff
+of L in :func:`accelerations_autodiff` (the derivation), and the same equations written out in
+:func:`accelerations` (the fast path the reduced model runs: 2x the throughput; a test holds the
+two equal). The 3x3 system (symmetric positive definite) is solved by the adjugate.
+"""
+from __future__ import annotations
+
+import jax
+import jax.numpy as jnp
+
+from pure_jax.dynamics.robot import PlaneParams
+
+
+def _points(p: PlaneParams, q):
+    phi, th, al = q[0], q[1], q[2]
+    x0 = p.r * phi
+    body = jnp.stack([x0 + p.l_body * jnp.sin(th), p.l_body * jnp.cos(th)])
+    torso = jnp.stack([x0 + p.h_seat * jnp.sin(th) + p.d_torso * jnp.sin(th + al),
+                       p.h_seat * jnp.cos(th) + p.d_torso * jnp.cos(th + al)])
+    return x0, body, torso
+
+
+def lagrangian(p: PlaneParams, q, qd):
+    x0, body, torso = _points(p, q)
+    # velocities by forward-mode differentiation of the positions along qd
+    _, (x0d, bodyd, torsod) = jax.jvp(lambda qq: _points(p, qq), (q,), (qd,))
+    t = (0.5 * p.m_ball * x0d ** 2 + 0.5 * p.i_ball * qd[0] ** 2
+         + 0.5 * p.m_body * (bodyd @ bodyd) + 0.5 * p.i_body * qd[1] ** 2
+         + 0.5 * p.m_torso * (torsod @ torsod) + 0.5 * p.i_torso * (qd[1] + qd[2]) ** 2)
+    v = p.g * (p.m_body * body[1] + p.m_torso * torso[1])
+    return t - v
+
+
+def generalized_forces(p: PlaneParams, q, qd, tau, tau_rider, force):
+    th, al = q[1], q[2]
+    return jnp.stack([-tau + force * p.r,
+                      tau + force * p.l_base * jnp.cos(th),
+                      tau_rider - p.k_trunk * al - p.c_trunk * qd[2]])
+
+
+def mass_matrix(p: PlaneParams, q):
+    return jax.hessian(lagrangian, argnums=2)(p, q, jnp.zeros_like(q))
+
+
+def _solve3(a, b):
+    """Solves a 3x3 system by the adjugate (a is SPD here, det > 0)."""
+    c00 = a[1, 1] * a[2, 2] - a[1, 2] * a[2, 1]
+    c01 = a[1, 2] * a[2, 0] - a[1, 0] * a[2, 2]
+    c02 = a[1, 0] * a[2, 1] - a[1, 1] * a[2, 0]
+    c10 = a[0, 2] * a[2, 1] - a[0, 1] * a[2, 2]
+    c11 = a[0, 0] * a[2, 2] - a[0, 2] * a[2, 0]
+    c12 = a[0, 1] * a[2, 0] - a[0, 0] * a[2, 1]
+    c20 = a[0, 1] * a[1, 2] - a[0, 2] * a[1, 1]
+    c21 = a[0, 2] * a[1, 0] - a[0, 0] * a[1, 2]
+    c22 = a[0, 0] * a[1, 1] - a[0, 1] * a[1, 0]
+    det = a[0, 0] * c00 + a[0, 1] * c01 + a[0, 2] * c02
+    adj = jnp.array([[c00, c10, c20], [c01, c11, c21], [c02, c12, c22]])
+    return adj @ b / det
+
+
+def horizontal_points(p: PlaneParams, q):
+    """Horizontal positions of the body COM and the torso COM (2,)."""
+    _, body, torso = _points(p, q)
+    return jnp.stack([body[0], torso[0]])
+
+
+def accelerations_autodiff(p: PlaneParams, q, qd, tau, tau_rider, force, q_extra=0.0):
+    """q_ddot of one plane from the Lagrangian by autodiff (the derivation; the reference that
+    :func:`accelerations` is tested against)."""
+    dl_dq = jax.grad(lagrangian, argnums=1)(p, q, qd)
+    # (d/dq of dL/dqd) @ qd, and M = d/dqd of dL/dqd
+    dl_dqd = lambda qq, vv: jax.grad(lagrangian, argnums=2)(p, qq, vv)
+    mixed = jax.jvp(lambda qq: dl_dqd(qq, qd), (q,), (qd,))[1]
+    m = jax.jacfwd(lambda vv: dl_dqd(q, vv))(qd)
+    rhs = generalized_forces(p, q, qd, tau, tau_rider, force) + q_extra + dl_dq - mixed
+    return _solve3(m, rhs)
+
+
+def horizontal_jacobian(p: PlaneParams, q):
+    """d(horizontal_points)/dq (2, 3), closed form."""
+    th, al = q[1], q[2]
+    ct, cta = jnp.cos(th), jnp.cos(th + al)
+    z = jnp.zeros_like(th)
+    return jnp.stack([jnp.stack([p.r + z, p.l_body * ct, z]),
+                      jnp.stack([p.r + z, p.h_seat * ct + p.d_torso * cta, p.d_torso * cta])])
+
+
+def accelerations(p: PlaneParams, q, qd, tau, tau_rider, force, q_extra=0.0):
+    """q_ddot of one plane, the same equations in closed form (fast path of the reduced model).
+
+    M = [[m00, m01, m02], [m01, m11, m12], [m02, m12, m22]] with A = m_body l + m_torso h,
+    c = m_torso d:  m00 = (m_ball + m_body + m_torso) r^2 + I_ball,
+    m01 = r (A cos(th) + c cos(th + al)), m02 = r c cos(th + al),
+    m11 = m_body l^2 + I_body + m_torso (h^2 + d^2 + 2 h d cos(al)) + I_torso,
+    m12 = m_torso (d^2 + h d cos(al)) + I_torso, m22 = m_torso d^2 + I_torso;
+    Coriolis/centripetal terms M_dot qd - 1/2 d(qd' M qd)/dq; gravity dV/dq.
+    ``q_extra`` (3,) adds generalised forces (e.g. the yawing frame's).
+    """
+    th, al = q[1], q[2]
+    dth, dal = qd[1], qd[2]
+    r, mt, d, h = p.r, p.m_torso, p.d_torso, p.h_seat
+    big_a = p.m_body * p.l_body + mt * h
+    c = mt * d
+    ct, st = jnp.cos(th), jnp.sin(th)
+    cta, sta = jnp.cos(th + al), jnp.sin(th + al)
+    ca, sa = jnp.cos(al), jnp.sin(al)
+    m00 = (p.m_ball + p.m_body + mt) * r ** 2 + p.i_ball
+    m01 = r * (big_a * ct + c * cta)
+    m02 = r * c * cta
+    m22 = mt * d ** 2 + p.i_torso
+    m12 = m22 + mt * h * d * ca
+    m11 = p.m_body * p.l_body ** 2 + p.i_body + mt * (h ** 2 + d ** 2 + 2 * h * d * ca) + p.i_torso
+    m = jnp.array([[m00, m01, m02], [m01, m11, m12], [m02, m12, m22]])
+    # partial derivatives of M (only m01, m02, m11, m12 vary)
+    d01_t, d01_a = -r * (big_a * st + c * sta), -r * c * sta
+    d02 = -r * c * sta                      # same for theta and alpha
+    d11_a, d12_a = -2 * mt * h * d * sa, -mt * h * d * sa
+    # M_dot qd
+    m01d = d01_t * dth + d01_a * dal
+    m02d = d02 * (dth + dal)
+    m11d, m12d = d11_a * dal, d12_a * dal
+    mdot_qd = jnp.stack([m01d * qd[1] + m02d * qd[2],
+                         m01d * qd[0] + m11d * qd[1] + m12d * qd[2],
+                         m02d * qd[0] + m12d * qd[1]])
+    # 1/2 qd' dM/dq_i qd
+    half_t = d01_t * qd[0] * qd[1] + d02 * qd[0] * qd[2]
+    half_a = d01_a * qd[0] * qd[1] + d02 * qd[0] * qd[2] + 0.5 * d11_a * qd[1] ** 2 + d12_a * qd[1] * qd[2]
+    coriolis = mdot_qd - jnp.stack([jnp.zeros_like(half_t), half_t, half_a])
+    dv = p.g * jnp.stack([jnp.zeros_like(st), -(big_a * st + c * sta), -c * sta])
+    rhs = generalized_forces(p, q, qd, tau, tau_rider, force) + q_extra - coriolis - dv
+    return _solve3(m, rhs)
+
+
+def linearize_locked(p: PlaneParams):
+    """Linearisation about upright rest with the torso locked to the seat (alpha = 0).
+
+    Returns (M, G, B): M (2x2) mass matrix and G (2x2) gravity stiffness of (phi, theta), so that
+    M q_ddot = -G q + B tau.  With alpha held at 0 by the locking constraint the first two rows
+    of the 3-DOF equations are exactly the rigid-rider model.
+    """
+    z = jnp.zeros(3)
+    m = mass_matrix(p, z)[:2, :2]
+    v = lambda q: -lagrangian(p, q, jnp.zeros(3))
+    g = jax.hessian(v)(z)[:2, :2]
+    b = jnp.array([-1.0, 1.0])
+    return m, g, b

@@ -1,0 +1,147 @@
+"""The reduced model: pure JAX, two planar ball + body + torso models coupled through yaw.
+
+* Per plane (sagittal, frontal; in the robot frame) the 3-DOF Lagrangian model of
+  :mod:`pure_jax.dynamics.plane` (ball rotation, body tilt, torso lean relative to the seat),
+  with the same masses, inertias and heights as the MJCF (read by MuJoCo, robot.py) and the
+  same rolling constraint (ball centre moves r * phi).
+* Yaw: the body's yaw inertia (base + rider about the vertical through the ball centre)
+  driven by the yaw motor torque (second-order; the ball is held against spinning by the
+  floor's torsional friction, condim 4 in the MJCF, so the reaction goes to the floor). Robot-frame ball velocities rotate with yaw
+  (v_dot_robot += yaw_rate * (v_y, -v_x)); world position integrates R(yaw) v_robot. The planes
+  are coupled through the turning frame: the tilted body's and torso's COMs get the frame's
+  Euler, Coriolis and centrifugal forces, and the yaw torque about the tilted body axis has
+  pitch/roll components (measured: a 0.8 rad/s turn at 0.3 m/s tracks MJX within 0.01 m/s;
+  without these terms the lateral velocity took the wrong sign).
+* Forces: the LQR-PI motor torques (zero-order hold over the control period, as on the
+  robot), the rider's torso torque between seat and torso (its reaction goes into the body:
+  passive compliance), the trunk's visco-elasticity, an external horizontal force at the
+  base's COM (world frame in, rotated into the robot frame).
+* Integration: classical RK4 over the control period dt = 1/200 s, ``SUBSTEPS`` = 1
+  (measured: the 0.5 m/s step response differs from 16 substeps by ~2e-6 m/s; the fastest
+  closed-loop pole is ~ -35 rad/s, h * lambda ~ 0.18, well inside RK4's stability region).
+* Smooth everywhere except the fall latch: saturation is tanh-like (lqr.smooth_clip).
+"""
+from __future__ import annotations
+
+from typing import NamedTuple
+
+import jax
+import jax.numpy as jnp
+
+from pure_jax.dynamics import lqr, plane
+from pure_jax.dynamics import robot as _robot
+from pure_jax.dynamics.api import Backend, Command, Observation, latch, rot2
+
+DT = lqr.CONTROL_DT
+SUBSTEPS = 1
+
+
+class ReducedState(NamedTuple):
+    pos: jnp.ndarray          # (2,) world, m (ball centre over the floor contact)
+    yaw: jnp.ndarray          # () rad
+    yaw_rate: jnp.ndarray     # () rad/s
+    q: jnp.ndarray            # (2, 3) per plane (sagittal, frontal): (phi, theta, alpha)
+    qd: jnp.ndarray           # (2, 3) their rates
+    ctrl: lqr.ControllerState # the LQR-PI integrators
+    seat_moment: jnp.ndarray  # (2,) Nm, the torso's moment on the seat after the last step
+    fallen: jnp.ndarray       # () bool, latched
+    diverged: jnp.ndarray     # () bool, latched
+
+
+def _planes(rider):
+    rp = _robot.rider_params(rider)
+    pps = [_robot.plane_params(rp, axis) for axis in (1, 0)]     # sagittal (about y), frontal (about x)
+    stacked = jax.tree_util.tree_map(lambda a, b: jnp.stack([a, b]), *pps)
+    return rp, stacked
+
+
+def init(rider: _robot.RiderBody, pose) -> ReducedState:
+    pose = jnp.asarray(pose, float)
+    z2 = jnp.zeros(2, float)
+    return ReducedState(pose[:2], pose[2], jnp.zeros((), float), jnp.zeros((2, 3), float),
+                        jnp.zeros((2, 3), float), lqr.init_controller(), z2,
+                        jnp.bool_(False), jnp.bool_(False))
+
+
+def _deriv(pps, iz, y, tau, tau_rider, force_robot):
+    q, qd, yaw, yaw_rate, pos = y
+    yaw_acc = tau[2] / iz
+    # --- yaw coupling of the two planes (the robot frame turns at yaw_rate) -----------------
+    # body and torso COMs sit rho = (rho_x, rho_y) off the ball's vertical; in the turning frame
+    # each feels m * (yaw_acc * (rho_y, -rho_x) + 2 yaw_rate * (rho_dot_y, -rho_dot_x)
+    # + yaw_rate^2 * rho): generalised forces through each COM's horizontal Jacobian.
+    jac = jax.vmap(plane.horizontal_jacobian)(pps, q)                                                # (2, 2, 3)
+    rho = jax.vmap(plane.horizontal_points)(pps, q) - (pps.r * q[:, 0])[:, None]                     # (2, 2)
+    rho_d = jnp.einsum("pkj,pj->pk", jac[:, :, 1:], qd[:, 1:])
+    masses = jnp.stack([pps.m_body, pps.m_torso], axis=-1)                                           # (2, 2)
+    fx = masses[0] * (yaw_acc * rho[1] + 2 * yaw_rate * rho_d[1] + yaw_rate ** 2 * rho[0])
+    fy = masses[1] * (-yaw_acc * rho[0] - 2 * yaw_rate * rho_d[0] + yaw_rate ** 2 * rho[1])
+    q_extra = jnp.einsum("pk,pkj->pj", jnp.stack([fx, fy]), jac)
+    # the yaw motor turns the body about its own (tilted) z axis: tilt components of that torque
+    tilt = q[:, 1]
+    tau_planes = tau[:2] + tau[2] * jnp.stack([jnp.sin(tilt[1]), -jnp.sin(tilt[0])])
+    qdd = jax.vmap(plane.accelerations)(pps, q, qd, tau_planes, tau_rider, force_robot, q_extra)
+    r = pps.r[0]
+    # robot-frame ball velocity turns with the robot (world momentum unchanged by yaw)
+    qdd = qdd.at[0, 0].add(yaw_rate * qd[1, 0]).at[1, 0].add(-yaw_rate * qd[0, 0])
+    vel_world = rot2(yaw) @ (r * qd[:, 0])
+    return (qd, qdd, yaw_rate, yaw_acc, vel_world)
+
+
+def _rk4(f, y, h):
+    add = lambda a, b, s: jax.tree_util.tree_map(lambda u, v: u + s * v, a, b)
+    k1 = f(y)
+    k2 = f(add(y, k1, h / 2))
+    k3 = f(add(y, k2, h / 2))
+    k4 = f(add(y, k3, h))
+    return jax.tree_util.tree_map(lambda u, a, b, c, d: u + h / 6 * (a + 2 * b + 2 * c + d), y, k1, k2, k3, k4)
+
+
+def measure(state: ReducedState, r):
+    """What the controller reads: tilt, tilt rate, robot-frame velocity, yaw rate."""
+    return state.q[:, 1], state.qd[:, 1], r * state.qd[:, 0], state.yaw_rate
+
+
+def make_step(gains: lqr.Gains = None, substeps: int = SUBSTEPS):
+    gains = lqr.GAINS if gains is None else gains
+
+    def step(state: ReducedState, cmd: Command, torso_torque, ext_force, rider) -> ReducedState:
+        rp, pps = _planes(rider)
+        iz = _robot.yaw_inertia(rp)
+        r = pps.r[0]
+        tilt, tilt_rate, vel_robot, yaw_rate = measure(state, r)
+        ctrl, tau = lqr.control(gains, state.ctrl, tilt, tilt_rate, vel_robot, yaw_rate, cmd.vel, cmd.yaw_rate)
+        tau_rider = jnp.asarray(torso_torque, float)
+        force_robot = rot2(state.yaw).T @ jnp.asarray(ext_force, float)
+        f = lambda y: _deriv(pps, iz, y, tau, tau_rider, force_robot)
+        y = (state.q, state.qd, state.yaw, state.yaw_rate, state.pos)
+        h = DT / substeps
+        y = jax.lax.fori_loop(0, substeps, lambda i, yy: _rk4(f, yy, h), y)
+        q, qd, yaw, yawr, pos = y
+        seat = pps.k_trunk * q[:, 2] + pps.c_trunk * qd[:, 2] - tau_rider
+        new = state._replace(pos=pos, yaw=yaw, yaw_rate=yawr, q=q, qd=qd, ctrl=ctrl, seat_moment=seat)
+        phys_old = state._replace(fallen=None, diverged=None)
+        phys_new = new._replace(fallen=None, diverged=None)
+        phys, fallen, diverged = latch(phys_old, phys_new, state.fallen, state.diverged, q[:, 1])
+        return phys._replace(fallen=fallen, diverged=diverged)
+
+    return step
+
+
+def observe(state: ReducedState) -> Observation:
+    r = _robot.ROBOT.ball_radius
+    vel_robot = r * state.qd[:, 0]
+    return Observation(pos=state.pos, yaw=state.yaw, vel=rot2(state.yaw) @ vel_robot, vel_robot=vel_robot,
+                       yaw_rate=state.yaw_rate, tilt=state.q[:, 1], torso=state.q[:, 2],
+                       torso_rate=state.qd[:, 2], seat_moment=state.seat_moment,
+                       fallen=state.fallen, diverged=state.diverged)
+
+
+def reduced_backend(gains: lqr.Gains = None, substeps: int = SUBSTEPS) -> Backend:
+    """The reduced backend; ``gains`` (possibly traced) replace the designed LQR-PI gains."""
+    return Backend(name="reduced", dt=DT, init=init, step=make_step(gains, substeps), observe=observe)
+
+
+def set_tilt(state: ReducedState, tilt) -> ReducedState:
+    """The state with the body tilted by ``tilt`` (2,) rad (pitch forward, roll left), at rest."""
+    return state._replace(q=state.q.at[:, 1].set(jnp.asarray(tilt, state.q.dtype)))
