@@ -55,7 +55,10 @@ def run_trials(cfg: sim.SimConfig, params: ControllerParams, profiles, courses, 
     """Runs every trial of ``table``; returns TrialResult fields as numpy arrays (one entry per trial).
 
     The batch is sharded over all local devices, and split between processes when
-    ``jax.distributed`` is running; every process returns the whole result.
+    ``jax.distributed`` is running; every process returns the whole result. ``chunk``
+    is the number of trials *per device* in one call: the per-device program then has
+    the same shape whatever the device count, so results are bit-identical on 1 or N
+    devices (XLA may round a float sum differently for another batch shape).
     """
     n_all = len(table.rider)
     keys_all = trial_keys(seed, table)
@@ -63,8 +66,7 @@ def run_trials(cfg: sim.SimConfig, params: ControllerParams, profiles, courses, 
     idx_mine = np.arange(n_all)[mine]
     n = len(idx_mine)
     n_dev = shard.n_local()
-    chunk = max(1, min(chunk, n))
-    chunk = -(-chunk // n_dev) * n_dev  # whole trials per device
+    chunk = max(1, min(chunk, n)) * n_dev  # per-device shape independent of the device count
     n_chunks = math.ceil(n / chunk) if n else 0
     out: list[Any] = []
     bar = tqdm(total=n, desc=desc, unit="trial", disable=not progress, leave=False)

@@ -20,8 +20,8 @@ import numpy as np
 
 def initialize(coordinator: str, num_processes: int, process_id: int) -> None:
     """``jax.distributed.initialize`` with CPU collectives that work across processes (gloo)."""
-    if jax.default_backend() == "cpu" or not jax.config.jax_platforms or "cpu" in str(jax.config.jax_platforms):
-        jax.config.update("jax_cpu_collectives_implementation", "gloo")
+    # Only CPU collectives read this; asking for the backend here would start it too early.
+    jax.config.update("jax_cpu_collectives_implementation", "gloo")
     jax.distributed.initialize(coordinator_address=coordinator, num_processes=num_processes, process_id=process_id)
 
 
@@ -29,13 +29,21 @@ def n_local() -> int:
     return jax.local_device_count()
 
 
-def batch_sharding():
-    """Sharding of a leading batch axis over all local devices (None with one device)."""
+P = jax.sharding.PartitionSpec
+
+
+def batch_mesh():
+    """A 1-D mesh ``("batch",)`` over all local devices (None with one device)."""
     devices = jax.local_devices()
     if len(devices) < 2:
         return None
-    mesh = jax.sharding.Mesh(np.asarray(devices), ("batch",))
-    return jax.sharding.NamedSharding(mesh, jax.sharding.PartitionSpec("batch"))
+    return jax.sharding.Mesh(np.asarray(devices), ("batch",))
+
+
+def batch_sharding():
+    """Sharding of a leading batch axis over all local devices (None with one device)."""
+    mesh = batch_mesh()
+    return None if mesh is None else jax.sharding.NamedSharding(mesh, P("batch"))
 
 
 def shard_batch(tree, sharding=None):

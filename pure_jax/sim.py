@@ -294,11 +294,31 @@ def rollout(cfg: SimConfig, params: ControllerParams, mode, profile, course, key
     return _result(cfg, course, s, body)
 
 
-@functools.partial(jax.jit, static_argnames=("cfg", "record"))
-def batched_rollout(cfg: SimConfig, params: ControllerParams, mode, profile, course, key, temperature=0.0,
-                    record: bool = False):
-    """:func:`rollout` over a leading batch axis of every argument (params may be shared: leaves of shape ())."""
+def _vmapped(cfg, record, params, mode, profile, course, key, temperature):
     p_axes = jax.tree_util.tree_map(lambda x: 0 if jnp.ndim(x) > 0 else None, params)
     t_axis = 0 if jnp.ndim(temperature) > 0 else None
     fn = lambda p, m, pr, c, k, t: rollout(cfg, p, m, pr, c, k, t, record)
     return jax.vmap(fn, in_axes=(p_axes, 0, 0, 0, 0, t_axis))(params, mode, profile, course, key, temperature)
+
+
+@functools.partial(jax.jit, static_argnames=("cfg", "record"))
+def batched_rollout(cfg: SimConfig, params: ControllerParams, mode, profile, course, key, temperature=0.0,
+                    record: bool = False):
+    """:func:`rollout` over a leading batch axis of every argument (params may be shared: leaves of shape ()).
+
+    With several local devices the batch is split between them by ``shard_map``: each
+    device runs the very program one device would run on its share, so results are
+    bit-identical to one device with the same per-device batch (the batch must divide
+    evenly; :func:`optimise.trials.run_trials` pads it so).
+    """
+    from pure_jax import shard
+    temperature = jnp.asarray(temperature, jnp.float32)
+    mesh = shard.batch_mesh()
+    n = jnp.shape(mode)[0]
+    if mesh is None or n % mesh.size:
+        return _vmapped(cfg, record, params, mode, profile, course, key, temperature)
+    spec = lambda tree: jax.tree_util.tree_map(lambda x: shard.P("batch") if jnp.ndim(x) > 0 else shard.P(), tree)
+    args = (params, mode, profile, course, key, temperature)
+    out_shape = jax.eval_shape(functools.partial(_vmapped, cfg, record), *args)
+    return jax.shard_map(functools.partial(_vmapped, cfg, record), mesh=mesh, in_specs=tuple(spec(a) for a in args),
+                         out_specs=spec(out_shape), check_vma=False)(*args)

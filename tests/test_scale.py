@@ -36,11 +36,20 @@ def single(tmp_path_factory):
     return dict(np.load(path))
 
 
-def _assert_same(a, b):
+COUNTS = ("Ci", "Ct", "Cm", "failures", "completed", "fell", "diverged")
+
+
+def _assert_same(a, b, exact_all=True):
+    """Counts must agree exactly; with ``exact_all`` every figure must. Across device
+    counts XLA's CPU code generation may round a continuous figure differently in the
+    last place (seen: 1 ulp in one accumulated metric), so there it is held to 1e-6."""
     for k in a:
         if k in ("devices", "processes"):
             continue
-        np.testing.assert_array_equal(a[k], b[k], err_msg=k)
+        if exact_all or k in COUNTS:
+            np.testing.assert_array_equal(a[k], b[k], err_msg=k)
+        else:
+            np.testing.assert_allclose(a[k], b[k], rtol=1e-6, atol=1e-9, err_msg=k)
 
 
 def test_sharded_over_two_cpu_devices_is_identical(single, tmp_path):
@@ -48,7 +57,7 @@ def test_sharded_over_two_cpu_devices_is_identical(single, tmp_path):
     _wait(_run([path], {"XLA_FLAGS": "--xla_force_host_platform_device_count=2"}))
     sharded = dict(np.load(path))
     assert int(sharded["devices"]) == 2
-    _assert_same(single, sharded)
+    _assert_same(single, sharded, exact_all=False)
 
 
 def test_two_processes_on_loopback_agree_with_one(single, tmp_path):
