@@ -55,8 +55,8 @@ class TuneConfig:
     popsize: int = 8                # CMA-ES
     es_sigma: float = 0.6           # in z units
     lr: float = 0.15                # Adam, in z units
-    temperature0: float = 1.0       # relative temperature of the smooth controller at step 0 ...
-    temperature1: float = 0.05      # ... and at the last step
+    temperature0: float = 0.3       # temperature of the smooth controller at step 0 (1 = 1 m, 1 M, ...) ...
+    temperature1: float = 0.02      # ... and at the last step (geometric schedule toward the exact form)
     eval_every: int = 4             # exact objective on the monitor batch, every so many steps
 
     @classmethod
@@ -111,6 +111,9 @@ def _course_specs(names):
     return specs
 
 
+MONITOR = -1  # the step index that names the monitor batch
+
+
 class Problem:
     """The training and held-out trials of one tuning job, and their compiled objective."""
 
@@ -138,6 +141,13 @@ class Problem:
         r, c = r.ravel(), c.ravel()
         return trials.TrialTable(r, c, np.full_like(r, step), np.full_like(r, sim.MODE_SC))
 
+    def monitor_table(self) -> trials.TrialTable:
+        """A fixed batch (every training rider on every training course) on which every
+        method's iterates are scored with the exact objective, comparably."""
+        r, c = np.meshgrid(np.arange(self.n_riders), np.arange(len(self.train_specs)), indexing="ij")
+        r, c = r.ravel(), c.ravel()
+        return trials.TrialTable(r, c, np.full_like(r, 10_000), np.full_like(r, sim.MODE_SC))
+
     def keys(self, table, salt: int):
         return trials.trial_keys(self.seed * 1000003 + salt, table)
 
@@ -153,6 +163,9 @@ class Problem:
         return self._refs[step]
 
     # -- objectives --------------------------------------------------------------------
+    def monitor(self, z) -> float:
+        return float(self.exact_population(jnp.asarray(z)[None], MONITOR)[0][0])
+
     def smooth_value_and_grad(self, z, step: int, temperature: float):
         table = self.step_table(step)
         ref = self.reference(step, table)
@@ -162,8 +175,9 @@ class Problem:
                           ref, jnp.float32(temperature))
 
     def exact_population(self, zs, step: int):
-        """Exact objective of each candidate in ``zs`` (P, d) on the step's trials."""
-        table = self.step_table(step)
+        """Exact objective of each candidate in ``zs`` (P, d) on the step's trials
+        (``step = MONITOR``: on the monitor batch)."""
+        table = self.monitor_table() if step == MONITOR else self.step_table(step)
         ref = self.reference(step, table)
         prof, courses = trials.take(self.profiles, table.rider), trials.take(self.train_courses, table.course)
         return _exact_population(self.sim_cfg, self.names, _freeze(self.base), self.w, jnp.asarray(zs), prof,
@@ -261,7 +275,7 @@ def run_method(problem: Problem, method: str, out_dir: str, stem: str, resume: b
         es_params = es.default_params.replace(std_init=cfg.es_sigma)
         opt_state = es.init(jax.random.key(problem.seed), z0, es_params)
     state = {"step": 0, "z": np.asarray(z0), "opt": opt_state, "history": [], "rollouts": 0,
-             "fingerprint": fingerprint, "best_z": np.asarray(z0), "best": float("inf")}
+             "fingerprint": fingerprint, "monitor0": None}
     path = _ckpt_path(out_dir, f"{stem}.{method}")
     if resume:
         loaded = load_checkpoint(path, opt_state)
@@ -270,6 +284,8 @@ def run_method(problem: Problem, method: str, out_dir: str, stem: str, resume: b
             print(f"resuming {method} from step {state['step']} ({path})", file=sys.stderr)
         elif loaded is not None:
             print(f"checkpoint {path} is for another job; starting afresh", file=sys.stderr)
+    if state["monitor0"] is None:
+        state["monitor0"] = problem.monitor(z0)  # the node's defaults on the monitor batch
     bar = tqdm(total=cfg.steps, initial=state["step"], desc=f"tune {stem} [{method}]", unit="step",
                disable=not progress)
     n_per_step = problem.n_riders * min(cfg.courses_per_step, len(problem.train_specs))
@@ -286,7 +302,6 @@ def run_method(problem: Problem, method: str, out_dir: str, stem: str, resume: b
             entry = {"step": k, "smooth": float(value), "objective": float(exactish), "Ci": float(ci),
                      "temperature": float(temp), "rollouts": state["rollouts"] + n_per_step}
             rollouts = n_per_step
-            cand_z, cand_f = np.asarray(state["z"]), float(exactish)
         else:
             key = jax.random.fold_in(jax.random.key(problem.seed), k)
             pop, ask_state = es.ask(key, state["opt"], es_params)
@@ -298,7 +313,8 @@ def run_method(problem: Problem, method: str, out_dir: str, stem: str, resume: b
             entry = {"step": k, "objective": float(fit[best]), "mean_objective": float(jnp.mean(fit)),
                      "Ci": float(ci[best]), "rollouts": state["rollouts"] + n_per_step * cfg.popsize}
             rollouts = n_per_step * cfg.popsize
-            cand_z, cand_f = np.asarray(pop[best]), float(fit[best])
+        if (k + 1) % cfg.eval_every == 0 or k + 1 == cfg.steps:
+            entry["monitor"] = problem.monitor(z_new)  # exact objective of the new iterate, fixed batch
         entry["seconds"] = time.perf_counter() - t0
         entry["values"] = {n: float(v) for n, v in zip(names, np.asarray(to_values(jnp.asarray(z_new), names)))}
         state = dict(state, step=k + 1, z=np.asarray(z_new), opt=new_opt, rollouts=state["rollouts"] + rollouts,
@@ -316,12 +332,12 @@ def convergence_figure(histories: dict, path: str) -> None:
     import matplotlib.pyplot as plt
     from pure_jax.fileio import atomic_path
     fig, ax = plt.subplots(figsize=(6, 4))
-    for method, hist in histories.items():
-        x = [h["rollouts"] for h in hist]
-        ax.plot(x, [h["objective"] for h in hist], "o-", label={"grad": "gradient (smooth loop, optax Adam)",
-                                                                 "es": "CMA-ES (evosax, exact loop)"}[method])
-    ax.set_xlabel("rollouts spent")
-    ax.set_ylabel("objective on the step's trials (lower is better)")
+    for method, (start, hist) in histories.items():
+        pts = [(0, start)] + [(h["rollouts"], h["monitor"]) for h in hist if "monitor" in h]
+        ax.plot(*zip(*pts), "o-", label={"grad": "gradient (smooth loop, optax Adam)",
+                                         "es": "CMA-ES (evosax, exact loop)"}[method])
+    ax.set_xlabel("rollouts spent (optimisation trials)")
+    ax.set_ylabel("exact objective, fixed monitor batch (lower is better)")
     ax.grid(alpha=0.3)
     ax.legend()
     fig.tight_layout()
@@ -338,9 +354,14 @@ def tune_one(stem: str, group: str, profiles, heldout_profiles, args, cfg: TuneC
     methods = ("grad", "es") if args.method == "both" else (args.method,)
     t0 = time.perf_counter()
     states = {m: run_method(problem, m, out_dir, stem, args.resume, progress) for m in methods}
-    # The exported values: the last iterate of the first method (gradient if run).
-    main_method = methods[0]
+    # Export the best final iterate on the monitor batch; the defaults stay if nothing beat them.
+    finals = {m: states[m]["history"][-1]["monitor"] for m in methods}
+    main_method = min(finals, key=finals.get)
     tuned = export_values(states[main_method]["z"], names, base)
+    if finals[main_method] >= states[main_method]["monitor0"]:
+        print(f"{stem}: no method beat the defaults on the monitor batch; exporting the defaults", file=sys.stderr)
+        tuned = P.validate(dict(base))
+        main_method = "defaults"
     print(f"{stem}: held-out evaluation (defaults vs tuned)...", file=sys.stderr)
     before = problem.heldout(base, progress)
     after = problem.heldout(tuned, progress)
@@ -352,6 +373,7 @@ def tune_one(stem: str, group: str, profiles, heldout_profiles, args, cfg: TuneC
         "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
         "heldout": {"defaults": before, "tuned": after}, "history": {m: s["history"] for m, s in states.items()},
         "rollouts": {m: s["rollouts"] for m, s in states.items()}, "wall_seconds": elapsed,
+        "monitor": {"defaults": states[methods[0]]["monitor0"], **finals},
     }
     ci0, ci1 = before["sc"]["Ci"], after["sc"]["Ci"]
     tc0, tc1 = before["sc"]["Tc"], after["sc"]["Tc"]
@@ -361,7 +383,8 @@ def tune_one(stem: str, group: str, profiles, heldout_profiles, args, cfg: TuneC
               f"pure-jax {__version__}, {provenance['date']}; full provenance in {stem}.json"]
     # Only the tuned names (others are the node's defaults) go into the node's file.
     P.write_params(os.path.join(out_dir, f"{stem}.yaml"), {n: tuned[n] for n in names}, provenance, header)
-    convergence_figure({m: s["history"] for m, s in states.items()}, os.path.join(out_dir, f"{stem}_convergence.png"))
+    convergence_figure({m: (s["monitor0"], s["history"]) for m, s in states.items()},
+                       os.path.join(out_dir, f"{stem}_convergence.png"))
     for m in methods:
         try:
             os.remove(_ckpt_path(out_dir, f"{stem}.{m}"))

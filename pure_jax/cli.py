@@ -93,7 +93,8 @@ def _add_tune(sub):
                                    "(loadable by the node) and DIR/G.json (provenance).")
     p.add_argument("--group", choices=("abu", "mwcu", "all"), default="all", help="user group (default all)")
     p.add_argument("--out", required=True, help="output directory")
-    p.add_argument("--method", choices=("grad", "es", "both"), default="grad", help="gradient (optax) or evolution strategy (evosax)")
+    p.add_argument("--method", choices=("grad", "es", "both"), default="both",
+                   help="gradient (optax, smooth loop), evolution strategy (evosax CMA-ES, exact loop), or both (default): the better on a fixed monitor batch is exported")
     p.add_argument("--params", nargs="+", metavar="NAME", help="which live parameters to tune (default eta zeta epsilon FB_coef LR_coef)")
     p.add_argument("--steps", type=int, help="optimiser steps (default depends on --quick)")
     p.add_argument("--quick", action="store_true", help="a small, fast run (for a smoke test)")

@@ -1,0 +1,127 @@
+"""Tuning (optimise.tune): bounded parameters, gradients against finite differences,
+resume after an interruption, and clean refusals."""
+import dataclasses
+import os
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+import pytest
+
+from optimise import objective, tune
+from pure_jax import params as P
+from pure_jax import sim
+from pure_jax.cli import main as cli
+from pure_jax.rider import profile as rider_profile
+
+NAMES = P.DEFAULT_TUNED
+
+
+def test_reparametrisation_never_leaves_the_nodes_range():
+    for z in (-1e4, -30.0, 0.0, 30.0, 1e4):
+        v = np.asarray(tune.to_values(jnp.full(len(NAMES), z), NAMES))
+        for n, x in zip(NAMES, v):
+            assert P.LIVE_PARAMS[n].lo <= x <= P.LIVE_PARAMS[n].hi
+        exported = tune.export_values(np.full(len(NAMES), z), NAMES, P.defaults())
+        P.validate(exported)  # raises if anything is out of range
+    # an optimiser pushed hard against a bound stays inside it
+    import optax
+    opt = optax.adam(10.0)
+    z = jnp.zeros(len(NAMES))
+    st = opt.init(z)
+    for _ in range(50):
+        u, st = opt.update(-jnp.ones(len(NAMES)) * 1e3, st, z)
+        z = optax.apply_updates(z, u)
+    exported = tune.export_values(z, NAMES, P.defaults())
+    assert exported["eta"] == P.LIVE_PARAMS["eta"].hi and exported["epsilon"] <= 1.0
+    # defaults round-trip through the parametrisation
+    back = tune.to_values(jnp.asarray(tune.from_values(P.defaults(), NAMES)), NAMES)
+    np.testing.assert_allclose(np.asarray(back), [P.defaults()[n] for n in NAMES], rtol=1e-4)
+
+
+def test_smooth_objective_gradient_matches_central_differences():
+    """Forward-mode gradient of the smooth objective over a short horizon, every tuned
+    parameter, against central differences in float64 (targets.md: within 5 %, same sign)."""
+    from optimise import trials
+    from pure_jax.world import course as world_course
+    with jax.enable_x64(True):
+        cfg = sim.SimConfig(max_seconds=1.5, early_exit=False)
+        specs = [world_course.load_course("st_narrow")]
+        courses = world_course.stack_courses(specs)
+        prof = rider_profile.sample_population(jax.random.key(0), "abu", 2)
+        table = trials.TrialTable(np.array([0, 1]), np.array([0, 0]), np.array([0, 0]), np.array([3, 3]))
+        keys = trials.trial_keys(0, table)
+        prof_b, courses_b = trials.take(prof, table.rider), trials.take(courses, table.course)
+        w = objective.Weights()
+        ref = objective.Reference(jnp.array([30.0, 30.0]), jnp.array([0.9, 0.9]))
+        base = tuple(sorted(P.defaults().items()))
+
+        def f(z):
+            res = tune._sc_results(cfg, NAMES, base, z, prof_b, courses_b, keys, jnp.float64(0.1))
+            return objective.combine(objective.smooth_terms(res, ref, w, cfg.max_seconds), w, 1.0 - res["diverged"])
+
+        z0 = jnp.asarray(tune.from_values(P.defaults(), NAMES), jnp.float64)
+        g = np.asarray(jax.jit(jax.jacfwd(f))(z0))
+        g_rev = np.asarray(jax.jit(jax.grad(f))(z0))
+        # Central differences at a ladder of steps, all in one batched call: too large a
+        # step meets the curvature where contact begins, too small meets the rounding of
+        # modules that keep float32 state; the gradient must match FD at the best of them.
+        steps = np.array([1e-3, 3e-4, 1e-4])
+        d = len(NAMES)
+        zs = jnp.stack([z0.at[i].add(sg * h) for i in range(d) for h in steps for sg in (1.0, -1.0)])
+        vals = np.asarray(jax.jit(jax.vmap(f))(zs)).reshape(d, len(steps), 2)
+        fds = (vals[..., 0] - vals[..., 1]) / (2 * steps)
+        for i, n in enumerate(NAMES):
+            fd = fds[i][np.argmin(np.abs(fds[i] - g[i]))]
+            assert abs(fd) > 1e-6, f"{n}: the scenario has no sensitivity to test"
+            assert np.sign(g[i]) == np.sign(fd), (n, g[i], fds[i])
+            assert abs(g[i] - fd) <= 0.05 * abs(fd), (n, g[i], fds[i])
+        np.testing.assert_allclose(g, g_rev, rtol=1e-4, atol=1e-10)
+
+
+def _tiny_cfg():
+    return dataclasses.replace(tune.TuneConfig.quick(), steps=2, riders=2, train_courses=("gen:st:1",),
+                               courses_per_step=1, max_seconds=1.0, popsize=4, eval_every=1)
+
+
+def test_resume_after_interruption_gives_the_same_parameters(tmp_path, monkeypatch):
+    cfg = _tiny_cfg()
+    prof = rider_profile.sample_population(jax.random.key(1), "mwcu", 2)
+    problem = tune.Problem(cfg, prof, NAMES, P.defaults(), objective.GROUP_WEIGHTS["mwcu"], seed=3)
+    full = tune.run_method(problem, "es", str(tmp_path / "a"), "mwcu", resume=False, progress=False)
+
+    real_save = tune.save_checkpoint
+    calls = {"n": 0}
+
+    def save_then_die(path, state):
+        real_save(path, state)
+        calls["n"] += 1
+        if calls["n"] == 1:
+            raise KeyboardInterrupt  # killed right after the first step's checkpoint
+
+    monkeypatch.setattr(tune, "save_checkpoint", save_then_die)
+    with pytest.raises(KeyboardInterrupt):
+        tune.run_method(problem, "es", str(tmp_path / "b"), "mwcu", resume=False, progress=False)
+    monkeypatch.setattr(tune, "save_checkpoint", real_save)
+    resumed = tune.run_method(problem, "es", str(tmp_path / "b"), "mwcu", resume=True, progress=False)
+    assert resumed["step"] == full["step"] == 2
+    np.testing.assert_array_equal(resumed["z"], full["z"])
+    assert [h["objective"] for h in resumed["history"]] == [h["objective"] for h in full["history"]]
+
+
+@pytest.mark.parametrize("argv, words", [
+    (["--params", "etaa"], "--params: etaa: unknown parameter"),
+    (["--per-rider"], "--per-rider: needs --riders-file"),
+    (["--steps", "0"], "--steps: must be at least 1"),
+    (["--riders-file", "RIDERS"], "row 1, column weight_kg"),
+])
+def test_bad_flags_and_files_are_refused_cleanly(tmp_path, capsys, argv, words):
+    riders = tmp_path / "r.csv"
+    riders.write_text("id,group,weight_kg,height_m,rom_frontal_deg,rom_sagittal_deg,rom_transverse_deg,"
+                      "moment_frontal_Nm,moment_sagittal_Nm\nr1,abu,heavy,1.7,60,55,90,100,110\n")
+    argv = [str(riders) if a == "RIDERS" else a for a in argv]
+    out = tmp_path / "out"
+    assert cli(["tune", "--out", str(out), "--quick", *argv]) == 2
+    err = capsys.readouterr().err.strip()
+    assert words in err and len(err.splitlines()) == 1 and "Traceback" not in err
+    assert not out.exists() or os.listdir(out) == []
