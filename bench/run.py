@@ -73,14 +73,65 @@ def closed_loop(backend: str, batch: int, seconds: float, n_beams: int = 360) ->
     first, best, _ = _time(fn, *inputs)
     flops = None
     try:
-        cost = fn.lower(*inputs).compile().cost_analysis()
-        cost = cost[0] if isinstance(cost, (list, tuple)) else cost
-        flops = float(cost.get("flops", 0.0)) or None
+        flops = loop_flops_per_rider_second(cfg, params, inputs)
     except Exception:  # noqa: BLE001 - cost analysis is best effort
         pass
     return {"rider_seconds_per_s": batch * seconds / best, "batch": batch, "beams": n_beams,
             "scan_hz": cfg.control_hz / cfg.scan_every, "control_hz": cfg.control_hz, "sim_seconds": seconds,
-            "wall_s": best, "compile_s": max(first - best, 0.0), "flops_per_rider_second": flops / (batch * seconds) if flops else None}
+            "wall_s": best, "compile_s": max(first - best, 0.0), "flops_per_rider_second": flops,
+            "cull_boxes": cfg.cull_boxes, "contact_boxes": cfg.contact_boxes}
+
+
+def _flops(fn, *args) -> float:
+    cost = jax.jit(fn).lower(*args).compile().cost_analysis()
+    cost = cost[0] if isinstance(cost, (list, tuple)) else cost
+    return float(cost.get("flops", 0.0))
+
+
+def loop_flops_per_rider_second(cfg, params, inputs) -> float:
+    """XLA's flop count of the loop per simulated rider-second, counted piece by piece.
+
+    XLA's cost analysis counts a loop body once, whatever its trip count, so the compiled
+    rollout's figure is far too low. Here each piece is compiled without loops: one control
+    tick (vmapped) times the control rate, plus per scan (scan rate): the box selection, the
+    scan of one chunk of 8 boxes times the chunks scanned, and prepare_scan.
+    """
+    from pure_jax import papf, sim
+    from pure_jax.rider import profile as rider_profile
+    from pure_jax.world import scan as world_scan
+    mode, prof, course, keys = jax.tree_util.tree_map(lambda x: x[:64], inputs)
+    n = mode.shape[0]
+    s0 = jax.vmap(lambda pr, c, k: sim.init_loop(cfg, params, pr, c, k))(prof, course, keys)
+    tes = jax.vmap(rider_profile.tes_ranges)(prof)
+    body = jax.vmap(rider_profile.rider_body)(prof)
+    geo = jax.vmap(sim._geometry)(course)
+    angles = world_scan.beam_angles(cfg.n_beams)[2]
+    nb = course.box_mask.shape[-1]
+    kc = cfg.contact_boxes if 0 < cfg.contact_boxes < nb else nb
+    ks = cfg.cull_boxes if 0 < cfg.cull_boxes < nb else nb
+    boxes = jax.vmap(lambda c, g: sim._Boxes(c.box_center[:kc], c.box_half[:kc], g.box_c[:kc], g.box_s[:kc],
+                                             c.box_mask[:kc]))(course, geo)
+    sub = s0.coll if kc == nb else jax.tree_util.tree_map(lambda x: x[:, :kc] if x.ndim == 2 else x, s0.coll)
+    sub = sub if kc < nb else None
+    ranges = jnp.full((n, cfg.n_beams), 3.0)
+    feat = jax.vmap(lambda r: papf.prepare_scan(params, r, angles))(ranges)
+
+    def tick(pr, c, g, b, f, t, bd, m, st, sb):
+        return sim._control_tick(cfg, params, m, 0.0, pr, c, g, b, f, t, bd, (st, sb))
+    f_tick = _flops(jax.vmap(tick), prof, course, geo, boxes, feat, tes, body, mode, s0, sub)
+    chunk = course._replace(box_center=course.box_center[:, :8], box_half=course.box_half[:, :8],
+                            box_yaw=course.box_yaw[:, :8], box_mask=course.box_mask[:, :8])
+    pose = jnp.zeros((n, 3))
+    f_chunk = _flops(jax.vmap(lambda c, p: world_scan.scan(c, p, angles)), chunk, pose)
+    f_prep = _flops(jax.vmap(lambda r: papf.prepare_scan(params, r, angles)), ranges)
+    f_sel = 0.0
+    if ks < nb:
+        f_sel += _flops(jax.vmap(lambda g, c, p: sim._scan_boxes(cfg, params, g, c, p, 0.5)), geo, course, pose)
+    if kc < nb:
+        f_sel += _flops(jax.vmap(lambda g, c, p: sim._contact_boxes(cfg, g, c, p, 0.5)), geo, course, pose[:, :2])
+    per_scan = f_sel + f_chunk * -(-ks // 8) + f_prep
+    scan_hz = cfg.control_hz / cfg.scan_every
+    return (f_tick * cfg.control_hz + per_scan * scan_hz) / n
 
 
 def native_mujoco(seconds: float = 2.0, batch: int = 64) -> dict:
@@ -160,7 +211,11 @@ def main(args) -> int:
     report["gradient_cost_ratio"] = report["gradient"]["gradient_cost_ratio"]
     red = report["reduced"]
     if red.get("flops_per_rider_second"):
+        # The loop's flops over the machine's measured matmul peak: an upper bound no
+        # elementwise, branch-free loop reaches (matmul is the best case for the FPUs).
         report["reduced"]["arithmetic_limit_rider_seconds_per_s"] = report["peak_flops"] / red["flops_per_rider_second"]
+        report["reduced"]["fraction_of_arithmetic_limit"] = (
+            red["rider_seconds_per_s"] / red["arithmetic_limit_rider_seconds_per_s"])
     report["ratios"] = {
         "reduced_over_native_mujoco": red["rider_seconds_per_s"] / report["native_mujoco_physics"]["sim_seconds_per_s"],
     }

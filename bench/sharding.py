@@ -21,17 +21,20 @@ def main() -> None:
     from pure_jax import params as P, shard, sim
     cfg = sim.SimConfig(max_seconds=a.seconds, early_exit=False)
     params = P.controller_params()
-    fn = jax.jit(lambda *x: sim.batched_rollout(cfg, params, *x))
     inputs = _inputs(a.batch)
+    # One device: the very program each device runs under shard_map, on the whole batch.
+    one_fn = jax.jit(lambda *x: sim._vmapped(cfg, False, params, *x, 0.0))
     one = jax.device_put(inputs, jax.local_devices()[0])
-    _, t1, r1 = _time(fn, *one)
+    _, t1, r1 = _time(one_fn, *one)
+    fn = jax.jit(lambda *x: sim.batched_rollout(cfg, params, *x))
     many = shard.shard_batch(inputs)
     _, tn, rn = _time(fn, *many)
     same = all(np.array_equal(np.asarray(x), np.asarray(y), equal_nan=True)
                for x, y in zip(jax.tree_util.tree_leaves(r1), jax.tree_util.tree_leaves(rn)))
     print(json.dumps({"devices": jax.local_device_count(), "one_device_rider_seconds_per_s": a.batch * a.seconds / t1,
                       "sharded_rider_seconds_per_s": a.batch * a.seconds / tn, "speedup": t1 / tn,
-                      "identical_results": bool(same), "batch": a.batch}))
+                      "identical_results": bool(same),
+                      "identical_note": "one device runs the whole batch in one vmap; results may differ in rounding", "batch": a.batch}))
 
 
 if __name__ == "__main__":

@@ -44,17 +44,17 @@ from pure_jax.world import course as world_course
 class TuneConfig:
     """Sizes of a tuning job. The defaults finish within 10 minutes on 2 cores."""
 
-    steps: int = 24
-    riders: int = 8                 # training riders
+    steps: int = 12
+    riders: int = 6                 # training riders
     train_courses: tuple = ("training", "gen:st:1", "gen:zz:2", "gen:narrowing:3", "gen:turns:4", "gen:doorway:5")
-    courses_per_step: int = 3       # courses drawn per step (rotating through train_courses)
-    heldout_riders: int = 10
+    courses_per_step: int = 2       # courses per step (rotating through train_courses)
+    heldout_riders: int = 8
     heldout_courses: tuple = ("st_wide", "st_narrow", "zz_wide", "zz_narrow", "gen:st:101", "gen:zz:102")
-    heldout_trials: int = 2
-    max_seconds: float = 45.0
-    popsize: int = 8                # CMA-ES
+    heldout_trials: int = 1
+    max_seconds: float = 40.0
+    popsize: int = 6                # CMA-ES
     es_sigma: float = 0.6           # in z units
-    lr: float = 0.15                # Adam, in z units
+    lr: float = 0.25                # Adam, in z units
     temperature0: float = 0.3       # temperature of the smooth controller at step 0 (1 = 1 m, 1 M, ...) ...
     temperature1: float = 0.02      # ... and at the last step (geometric schedule toward the exact form)
     eval_every: int = 4             # exact objective on the monitor batch, every so many steps

@@ -12,6 +12,12 @@ uses a fixed-length ``lax.scan`` (reverse-mode differentiable) and, where asked,
 the smooth controller; the smooth surrogates of the objective are accumulated on
 the way (soft penetration, progress along the route).
 
+Culling (speed, no change of results): once per scan period the scan tests only the
+boxes that can change the controller's output (:func:`_scan_boxes`, ``cull_boxes``) and
+the contacts and collision accounting only the boxes within reach of the robot during the
+period (:func:`_contact_boxes`, ``contact_boxes``); the rider perceives the whole course.
+``cull_boxes=0, contact_boxes=0`` gives the full loop (tests/test_cull.py compares them).
+
 Trials that end badly are never averaged in silently: a fall (tilt beyond 30
 degrees) counts as a failure and under ``fell``; a non-finite state is a
 simulation fault, ``diverged``, and the callers leave it out of every mean.
@@ -50,6 +56,8 @@ class SimConfig:
     scan_sigma: float = 0.0        # Gaussian range noise (m)
     scan_dropout: float = 0.0      # probability a beam reads NaN
     early_exit: bool = True        # while_loop that stops when the trial is over (not reverse-differentiable)
+    cull_boxes: int = 56           # boxes the scan tests per scan period (0: every box); see _scan_boxes
+    contact_boxes: int = 8         # boxes the contacts and collisions test per scan period (0: every box)
 
     @property
     def dt(self) -> float:
@@ -87,6 +95,7 @@ class Accumulators(NamedTuple):
 
 class LoopState(NamedTuple):
     phys: Any
+    force: Any               # (2,) the boxes' contact force at the current state (world N)
     ctrl: papf.ControllerState
     rider: Any
     coll: Any
@@ -148,6 +157,11 @@ def route_progress(course, pos) -> jax.Array:
     return cum[i] + u[i] * seg_len[i]
 
 
+def _float():
+    """The default float dtype (float32, or float64 under ``jax.enable_x64``)."""
+    return jnp.zeros(()).dtype
+
+
 def _tree_where(cond, new, old):
     return jax.tree_util.tree_map(lambda n, o: jnp.where(cond, n, o), new, old)
 
@@ -167,17 +181,150 @@ def init_loop(cfg: SimConfig, params: ControllerParams, profile, course, key) ->
     backend = get_backend(cfg.backend)
     body = rider_profile.rider_body(profile)
     phys = backend.init(body, course.start)
-    f32 = jnp.float32
+    dtype = _float()
+    f32 = lambda x: jnp.asarray(x, dtype)
     zeros = f32(0.0)
     acc = Accumulators(zeros, zeros, zeros, zeros, zeros, zeros, zeros, f32(jnp.inf), zeros, zeros)
+    obs = backend.observe(phys)
+    force, _ = collisions.contact(course, obs.pos, obs.vel)
     return LoopState(
-        phys=phys, ctrl=papf.init_state(), rider=behaviour.init_rider(profile, course),
-        coll=collisions.init_collisions(course), ranges=jnp.full((cfg.n_beams,), world_scan.MAX_RANGE, f32),
-        prev_cmd=jnp.zeros(3, f32), prev_lean_rate_sign=zeros, t=zeros, finished=jnp.bool_(False),
+        phys=phys, force=force.astype(dtype), ctrl=papf.init_state(), rider=behaviour.init_rider(profile, course),
+        coll=collisions.init_collisions(course), ranges=jnp.full((cfg.n_beams,), world_scan.MAX_RANGE, dtype),
+        prev_cmd=jnp.zeros(3, dtype), prev_lean_rate_sign=zeros, t=zeros, finished=jnp.bool_(False),
         finish_time=f32(jnp.inf), done=jnp.bool_(False), progress=zeros, acc=acc, key=key)
 
 
-def _control_tick(cfg: SimConfig, params, mode, temperature, profile, course, features, tes, body, s: LoopState):
+#: Box culling (closed loop only): margins of the regions that decide which boxes a scan
+#: period keeps. A period lasts scan_every / control_hz s (50 ms); over it the robot's speed
+#: is taken to change by at most SPEED_MARGIN m/s (20 m/s^2) and the robot to move by at
+#: most (speed + SPEED_MARGIN) times the period.
+SPEED_MARGIN = 1.0
+#: Control ticks of a period unrolled in the compiled loop (XLA CPU runs straight-line code
+#: faster than a while loop of small kernels).
+_UNROLL_TICKS = 1
+CULL_MARGIN = 0.05           # m, on top of every region (plus 8 sigma of scan noise)
+
+
+def _is_number(x) -> bool:
+    return isinstance(x, (int, float)) and not isinstance(x, bool)
+
+
+class _Geo(NamedTuple):
+    """What a rollout computes once from its course (constant over the trial)."""
+
+    box_c: Any      # (B,) cos box_yaw
+    box_s: Any      # (B,) sin box_yaw
+    box_rho: Any    # (B,) half diagonal of each box (radius of its bounding circle)
+    route_a: Any    # (R-1, 2) segment starts
+    route_ab: Any   # (R-1, 2) segment vectors
+    seg_len2: Any   # (R-1,)
+    seg_len: Any    # (R-1,)
+    cum: Any        # (R-1,) arc length at each segment start
+    valid: Any      # (R-1,) bool
+    route_len: Any  # () m, at least 1 mm
+
+
+def _geometry(course) -> _Geo:
+    a, b = course.route[:-1], course.route[1:]
+    ab = b - a
+    seg_len2 = jnp.sum(ab * ab, axis=-1) + 1e-9
+    valid = jnp.arange(ab.shape[0]) < course.route_len - 1
+    seg_len = jnp.sqrt(seg_len2)
+    cum = jnp.concatenate([jnp.zeros(1), jnp.cumsum(seg_len * valid)])[:-1]
+    half = course.box_half
+    return _Geo(jnp.cos(course.box_yaw), jnp.sin(course.box_yaw), jnp.sqrt(jnp.sum(half * half, -1)), a, ab,
+                seg_len2, seg_len, cum, valid, jnp.maximum(route_length(course), 1e-3))
+
+
+def _route_progress(g: _Geo, pos):
+    """:func:`route_progress` from the precomputed route geometry (the same arithmetic)."""
+    u = jnp.clip(jnp.sum((pos - g.route_a) * g.route_ab, axis=-1) / g.seg_len2, 0.0, 1.0)
+    closest = g.route_a + u[:, None] * g.route_ab
+    d2 = jnp.sum((pos - closest) ** 2, axis=-1)
+    d2 = jnp.where(g.valid, d2, jnp.inf)
+    i = jnp.argmin(d2)
+    return g.cum[i] + u[i] * g.seg_len[i]
+
+
+def _scan_boxes(cfg: SimConfig, params, g: _Geo, course, pose, speed):
+    """The boxes the scan of one period tests: every box that can change the controller's output.
+
+    onboard.md's tick reads a beam only (a) for the forces, where its padded range is within
+    the influence radius thr = dist_thre_upper (|v| / max_speed + 0.5) and its hit lies in the
+    front/back (|ry| <= 0.15) or left/right (|rx| <= 0.5) strip, (b) as a spin sample
+    (0.1 < |rx| < 0.4, |ry| <= spin_thre_upper), (c) as the alarm's critical point, which can
+    sound only within alarm_thre_upper * 5 (padded; |usr| <= M, alarm_thre_upper >=
+    alarm_thre_lower). Padding shortens a range by at most max(dist_thre_padding, 0) + 0.1.
+    Each region (strip x disc, disc) is convex in the robot frame and holds the robot centre,
+    so the segment from the robot to any point of one lies inside it: a box that does not
+    meet the regions neither makes nor blocks a hit inside them, and without it a beam whose
+    hit lies outside them reads a range whose hit lies outside too (or 7 m). So the scan of the
+    boxes meeting the (grown) regions gives the controller exactly what the full scan gives
+    (formats.md: "a faster scan may skip what cannot change the controller's output"); only
+    beams the controller ignores may read differently. Kept: the ``cfg.cull_boxes`` nearest
+    boxes among those whose bounding circle meets a region (grown by CULL_MARGIN + 8 sigma of
+    scan noise, thr with the speed bound over the period), then the nearest others. Returns
+    (indices (k,), exact ()): ``exact`` is False where more than k boxes meet the regions
+    (tests/test_cull.py checks it holds on study courses and that the results are unchanged).
+    """
+    k = cfg.cull_boxes
+    rel = course.box_center - pose[:2]
+    cy, sy = jnp.cos(pose[2]), jnp.sin(pose[2])
+    bx = cy * rel[:, 0] + sy * rel[:, 1]
+    by = -sy * rel[:, 0] + cy * rel[:, 1]
+    d = jnp.sqrt(bx * bx + by * by)
+    m = CULL_MARGIN + 8.0 * cfg.scan_sigma
+    pad = jnp.maximum(params.dist_thre_padding, 0.0) + papf.controller.PAD_FRONT_EXTRA
+    v = speed + SPEED_MARGIN
+    r_force = jnp.maximum(params.dist_thre_upper, 0.0) * (v / params.max_speed + 0.5) + pad
+    r_spin = jnp.sqrt(papf.controller.SPIN_RX[1] ** 2 + jnp.maximum(params.spin_thre_upper, 0.0) ** 2)
+    r_strip = jnp.maximum(r_force, r_spin) + m
+    r_alarm = 5.0 * jnp.maximum(params.alarm_thre_upper, 0.0) + pad + m
+    rho = g.box_rho
+    in_fb = jnp.abs(by) <= papf.controller.FB_STRIP + m + rho
+    in_lr = jnp.abs(bx) <= papf.controller.LR_STRIP + m + rho
+    keep = course.box_mask & ((d <= r_alarm + rho) | ((d <= r_strip + rho) & (in_fb | in_lr)))
+    score = jnp.where(keep, d, jnp.where(course.box_mask, d + 1e4, 1e5))
+    _, idx = jax.lax.top_k(-score, k)
+    return idx, jnp.sum(keep) <= k
+
+
+def _contact_boxes(cfg: SimConfig, g: _Geo, course, pos, speed):
+    """The ``cfg.contact_boxes`` boxes nearest the robot (signed distance): every box the disc
+    can touch during the period when the next nearest lies beyond ROBOT_RADIUS plus the
+    period's reach (then the contacts, collision classes and penalty are the full course's).
+    Returns (indices (k,), exact ())."""
+    k = cfg.contact_boxes
+    sd, _ = collisions.box_distance_trig(course.box_center, course.box_half, g.box_c, g.box_s, course.box_mask, pos)
+    neg, idx = jax.lax.top_k(-sd, k + 1)
+    reach = cfg.scan_every * cfg.dt * (speed + SPEED_MARGIN) + CULL_MARGIN
+    return idx[:k], -neg[k] > collisions.ROBOT_RADIUS + reach
+
+
+class _Boxes(NamedTuple):
+    """The boxes one period's contacts test (gathered once per period)."""
+
+    center: Any
+    half: Any
+    c: Any
+    s: Any
+    mask: Any
+
+
+def _idle_collisions(cs, dt):
+    """:func:`collisions.update_collisions` of boxes out of reach (depth 0): the same arithmetic."""
+    started = cs.klass > collisions.NONE
+    clear_time = jnp.where(started, cs.clear_time + dt, 0.0)
+    closed = cs.closed | (started & (clear_time >= collisions.T_SEPARATE))
+    return cs._replace(in_contact=jnp.zeros_like(cs.in_contact), clear_time=clear_time, closed=closed)
+
+
+_PER_BOX = ("klass", "in_contact", "closed", "clear_time", "peak_depth", "peak_speed", "push_time")
+
+
+def _control_tick(cfg: SimConfig, params, mode, temperature, profile, course, g, boxes, features, tes, body,
+                  carry):
+    s, sub = carry      # sub: the collision state of the period's contact boxes (None: every box)
     backend = get_backend(cfg.backend)
     dt = cfg.dt
     key, k_rider = jax.random.split(s.key)
@@ -186,26 +333,36 @@ def _control_tick(cfg: SimConfig, params, mode, temperature, profile, course, fe
                                         ranges=tes)
     usr = mapping.lean_to_command(params.max_speed, params.ball_radius, tes, obs, action.twist_deg)
     ctrl, out = papf.tick_prepared(params, s.ctrl, features, usr, obs.vel_robot, mode, False, temperature)
-    force, _ = collisions.contact(course, obs.pos, obs.vel)
-    phys = backend.step(s.phys, _command_from_controller(out.vel_cmd, params), action.torso_torque, force, body)
+    phys = backend.step(s.phys, _command_from_controller(out.vel_cmd, params), action.torso_torque, s.force, body)
     new_obs = backend.observe(phys)
-    coll = collisions.update_collisions(s.coll, course, new_obs.pos, new_obs.vel, dt)
+    # One box distance per tick, at the new state: the collisions, the penalty, the clearance
+    # and the next tick's contact force (the contact at a state depends on that state alone).
+    sd, n = collisions.box_distance_trig(boxes.center, boxes.half, boxes.c, boxes.s, boxes.mask, new_obs.pos)
+    depth, n, v_in, fn = collisions.contact_terms_from(sd, n, boxes.mask, new_obs.vel)
+    force = jnp.sum(fn[:, None] * n, axis=0)
+    if sub is None:
+        coll = collisions.update_from_terms(s.coll, depth, v_in, fn, dt)
+        new_sub, failed_now = None, coll.failed
+    else:
+        new_sub = collisions.update_from_terms(sub, depth, v_in, fn, dt)
+        coll = _idle_collisions(s.coll, dt)
+        failed_now = new_sub.failed
     t = s.t + dt
 
     crossed = collisions.crossed_finish(course, obs.pos, new_obs.pos)
-    failed = coll.failed | new_obs.fallen
+    failed = failed_now | new_obs.fallen
     finished = s.finished | (crossed & ~failed)
     finish_time = jnp.where(finished & ~s.finished, t, s.finish_time)
     done = finished | failed | new_obs.diverged | (t >= cfg.max_seconds)
 
     big_m = params.max_speed / params.ball_radius
-    route_len = jnp.maximum(route_length(course), 1e-3)
+    route_len = g.route_len
     lean_rate = obs.torso_rate[0]
     sign = jnp.where(lean_rate > 0.05, 1.0, jnp.where(lean_rate < -0.05, -1.0, s.prev_lean_rate_sign))
-    reversal = (sign * s.prev_lean_rate_sign < 0).astype(jnp.float32)
+    reversal = (sign * s.prev_lean_rate_sign < 0).astype(_float())
     max_moment = jnp.maximum(body.max_moment, 1.0)
-    pen = jnp.sum(collisions.soft_penetration(course, new_obs.pos))
-    clearance = jnp.min(collisions.box_distance(course, new_obs.pos)[0]) - collisions.ROBOT_RADIUS
+    pen = collisions.soft_penetration_from(sd, boxes.mask)
+    clearance = jnp.min(sd) - collisions.ROBOT_RADIUS
     speed = jnp.sqrt(jnp.sum(new_obs.vel ** 2) + 1e-12)
     a = s.acc
     acc = Accumulators(
@@ -214,30 +371,58 @@ def _control_tick(cfg: SimConfig, params, mode, temperature, profile, course, fe
         oscillation=a.oscillation + jnp.sqrt(jnp.sum((out.vel_cmd[:2] - s.prev_cmd[:2]) ** 2) + 1e-12) / big_m,
         lean_effort=a.lean_effort + jnp.mean(jnp.abs(action.torso_torque) / max_moment),
         lean_reversals=a.lean_reversals + reversal,
-        alarm_ticks=a.alarm_ticks + (out.alarm > 0.05).astype(jnp.float32),
+        alarm_ticks=a.alarm_ticks + (out.alarm > 0.05).astype(_float()),
         soft_penetration=a.soft_penetration + pen * dt,
         min_clearance=jnp.minimum(a.min_clearance, clearance),
         peak_speed=jnp.maximum(a.peak_speed, speed),
         lag=a.lag + dt * (1.0 - s.progress / route_len),
     )
-    progress = jnp.maximum(s.progress, route_progress(course, new_obs.pos))
-    new = LoopState(phys, ctrl, rider_state, coll, s.ranges, out.vel_cmd, sign, t, finished, finish_time,
+    progress = jnp.maximum(s.progress, _route_progress(g, new_obs.pos))
+    new = LoopState(phys, force, ctrl, rider_state, coll, s.ranges, out.vel_cmd, sign, t, finished, finish_time,
                     done, progress, acc, key)
+    # Each part keeps the dtype it started with (modules may fix float32 for their state).
+    new = jax.tree_util.tree_map(lambda n, o: n.astype(o.dtype), new, s)
     # A trial that is over stays as it ended: nothing after the end counts.
-    return _tree_where(s.done, s._replace(key=key), new)
+    return _tree_where(s.done, (s._replace(key=key), sub), (new, new_sub))
 
 
-def _scan_period(cfg: SimConfig, params, mode, temperature, profile, course, tes, body, s: LoopState) -> LoopState:
+def _scan_period(cfg: SimConfig, params, mode, temperature, profile, course, tes, body, s: LoopState,
+                 g: _Geo | None = None) -> LoopState:
+    """One scan period: the scan (of the boxes that can matter, :func:`_scan_boxes`) and its
+    ``scan_every`` control ticks (contacts with the boxes within reach, :func:`_contact_boxes`)."""
+    g = _geometry(course) if g is None else g
     pose = get_backend(cfg.backend).observe(s.phys)
     key, k_noise = jax.random.split(s.key)
     angles = world_scan.beam_angles(cfg.n_beams)[2]
-    ranges = world_scan.scan(course, jnp.concatenate([pose.pos, pose.yaw[None]]), angles)
+    pose3 = jnp.concatenate([pose.pos, pose.yaw[None]])
+    speed = jnp.sqrt(jnp.sum(pose.vel ** 2))
+    nb = course.box_mask.shape[0]
+    scan_course = course
+    if 0 < cfg.cull_boxes < nb:
+        idx, _ = _scan_boxes(cfg, params, g, course, pose3, speed)
+        scan_course = course._replace(box_center=course.box_center[idx], box_half=course.box_half[idx],
+                                      box_yaw=course.box_yaw[idx], box_mask=course.box_mask[idx])
+    ranges = world_scan.scan(scan_course, pose3, angles)
     if cfg.scan_sigma > 0 or cfg.scan_dropout > 0:
         ranges = world_scan.add_noise(k_noise, ranges, cfg.scan_sigma, cfg.scan_dropout)
     features = papf.prepare_scan(params, ranges, angles)
-    s = s._replace(ranges=ranges, key=key)
-    tick = functools.partial(_control_tick, cfg, params, mode, temperature, profile, course, features, tes, body)
-    s, _ = jax.lax.scan(lambda c, _: (tick(c), None), s, None, length=cfg.scan_every)
+    s = s._replace(ranges=ranges.astype(s.ranges.dtype), key=key)
+    if 0 < cfg.contact_boxes < nb:
+        cidx, _ = _contact_boxes(cfg, g, course, pose.pos, speed)
+        boxes = _Boxes(course.box_center[cidx], course.box_half[cidx], g.box_c[cidx], g.box_s[cidx],
+                       course.box_mask[cidx])
+        sub = s.coll._replace(**{f: getattr(s.coll, f)[cidx] for f in _PER_BOX})
+    else:
+        cidx, sub = None, None
+        boxes = _Boxes(course.box_center, course.box_half, g.box_c, g.box_s, course.box_mask)
+    tick = functools.partial(_control_tick, cfg, params, mode, temperature, profile, course, g, boxes, features,
+                             tes, body)
+    (s, sub), _ = jax.lax.scan(lambda c, _: (tick(c), None), (s, sub), None, length=cfg.scan_every,
+                                unroll=_UNROLL_TICKS)
+    if sub is not None:
+        coll = s.coll._replace(failed=sub.failed,
+                               **{f: getattr(s.coll, f).at[cidx].set(getattr(sub, f)) for f in _PER_BOX})
+        s = s._replace(coll=coll)
     return s
 
 
@@ -247,7 +432,7 @@ def _result(cfg: SimConfig, course, s: LoopState, body) -> TrialResult:
     fell = obs.fallen & ~obs.diverged
     # A fall is a failure (formats.md); a collision failure that ended the trial is already counted.
     failures = jnp.minimum(coll_failures + jnp.where(fell & (coll_failures == 0), 1, 0), coll_failures + 1)
-    f = lambda x: jnp.asarray(x, jnp.float32)
+    f = lambda x: jnp.asarray(x, _float())
     n = jnp.maximum(s.acc.active_ticks, 1.0)
     ci = f(touches) + 3.0 * f(moves) + 9.0 * f(failures)
     return TrialResult(
@@ -274,8 +459,10 @@ def rollout(cfg: SimConfig, params: ControllerParams, mode, profile, course, key
     tes = rider_profile.tes_ranges(profile)
     body = rider_profile.rider_body(profile)
     mode = jnp.asarray(mode, jnp.int32)
-    temperature = jnp.asarray(temperature, jnp.float32)
-    period = functools.partial(_scan_period, cfg, params, mode, temperature, profile, course, tes, body)
+    if not _is_number(temperature):       # a Python number stays static: one controller form traced
+        temperature = jnp.asarray(temperature, _float())
+    g = _geometry(course)
+    period = lambda st: _scan_period(cfg, params, mode, temperature, profile, course, tes, body, st, g)
     s0 = init_loop(cfg, params, profile, course, key)
     if record:
         def body_fn(s, _):
@@ -296,12 +483,14 @@ def rollout(cfg: SimConfig, params: ControllerParams, mode, profile, course, key
 
 def _vmapped(cfg, record, params, mode, profile, course, key, temperature):
     p_axes = jax.tree_util.tree_map(lambda x: 0 if jnp.ndim(x) > 0 else None, params)
+    if _is_number(temperature):   # static: closed over, so the controller traces one form only
+        fn = lambda p, m, pr, c, k: rollout(cfg, p, m, pr, c, k, temperature, record)
+        return jax.vmap(fn, in_axes=(p_axes, 0, 0, 0, 0))(params, mode, profile, course, key)
     t_axis = 0 if jnp.ndim(temperature) > 0 else None
     fn = lambda p, m, pr, c, k, t: rollout(cfg, p, m, pr, c, k, t, record)
     return jax.vmap(fn, in_axes=(p_axes, 0, 0, 0, 0, t_axis))(params, mode, profile, course, key, temperature)
 
 
-@functools.partial(jax.jit, static_argnames=("cfg", "record"))
 def batched_rollout(cfg: SimConfig, params: ControllerParams, mode, profile, course, key, temperature=0.0,
                     record: bool = False):
     """:func:`rollout` over a leading batch axis of every argument (params may be shared: leaves of shape ()).
@@ -310,15 +499,38 @@ def batched_rollout(cfg: SimConfig, params: ControllerParams, mode, profile, cou
     device runs the very program one device would run on its share, so results are
     bit-identical to one device with the same per-device batch (the batch must divide
     evenly; :func:`optimise.trials.run_trials` pads it so).
+
+    A Python-number ``temperature`` (the default 0.0) is compiled in: the controller then
+    traces its exact form alone (an array traces both forms and selects, see papf).
     """
+    if _is_number(temperature):
+        return _batched_static(cfg, params, mode, profile, course, key, float(temperature), record)
+    return _batched(cfg, params, mode, profile, course, key, temperature, record)
+
+
+@functools.partial(jax.jit, static_argnames=("cfg", "record", "temperature"))
+def _batched_static(cfg, params, mode, profile, course, key, temperature, record):
+    return _sharded(cfg, record, params, mode, profile, course, key, temperature)
+
+
+@functools.partial(jax.jit, static_argnames=("cfg", "record"))
+def _batched(cfg, params, mode, profile, course, key, temperature, record):
+    return _sharded(cfg, record, params, mode, profile, course, key, jnp.asarray(temperature, _float()))
+
+
+def _sharded(cfg, record, params, mode, profile, course, key, temperature):
     from pure_jax import shard
-    temperature = jnp.asarray(temperature, jnp.float32)
     mesh = shard.batch_mesh()
     n = jnp.shape(mode)[0]
+    body = lambda *a: _vmapped(cfg, record, *a, temperature)
     if mesh is None or n % mesh.size:
-        return _vmapped(cfg, record, params, mode, profile, course, key, temperature)
+        return body(params, mode, profile, course, key)
     spec = lambda tree: jax.tree_util.tree_map(lambda x: shard.P("batch") if jnp.ndim(x) > 0 else shard.P(), tree)
-    args = (params, mode, profile, course, key, temperature)
-    out_shape = jax.eval_shape(functools.partial(_vmapped, cfg, record), *args)
-    return jax.shard_map(functools.partial(_vmapped, cfg, record), mesh=mesh, in_specs=tuple(spec(a) for a in args),
+    if _is_number(temperature):
+        args = (params, mode, profile, course, key)
+    else:
+        args = (params, mode, profile, course, key, temperature)
+        body = lambda *a: _vmapped(cfg, record, *a)
+    out_shape = jax.eval_shape(body, *args)
+    return jax.shard_map(body, mesh=mesh, in_specs=tuple(spec(a) for a in args),
                          out_specs=spec(out_shape), check_vma=False)(*args)

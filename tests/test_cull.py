@@ -1,0 +1,80 @@
+"""The closed loop's box culling (pure_jax.sim._scan_boxes, _contact_boxes) changes nothing:
+the controller's output from the culled scan equals the full scan's, and culled trials give
+the same collision counts and (up to float rounding) the same metrics as the full loop."""
+import functools
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+
+from optimise import trials
+from pure_jax import papf
+from pure_jax import params as P
+from pure_jax import sim
+from pure_jax.rider import profile as rider_profile
+from pure_jax.world import course as world_course
+from pure_jax.world import scan as world_scan
+
+CFG = sim.SimConfig(max_seconds=3.0)
+ANGLES = world_scan.beam_angles(CFG.n_beams)[2]
+
+
+def _poses(spec, n, rng):
+    route = np.asarray(spec.route)
+    seg = rng.integers(0, len(route) - 1, n)
+    u = rng.uniform(0, 1, n)[:, None]
+    xy = route[seg] * (1 - u) + route[seg + 1] * u + rng.normal(0, 0.15, (n, 2))
+    return np.concatenate([xy, rng.uniform(-np.pi, np.pi, (n, 1))], 1).astype(np.float32)
+
+
+@functools.partial(jax.jit, static_argnums=0)
+def _compare(cfg, course, poses, speeds, usr, odom_dir):
+    params = P.controller_params()
+    g = sim._geometry(course)
+
+    def one(pose, speed, u, od):
+        idx, exact = sim._scan_boxes(cfg, params, g, course, pose, speed)
+        sub = course._replace(box_center=course.box_center[idx], box_half=course.box_half[idx],
+                              box_yaw=course.box_yaw[idx], box_mask=course.box_mask[idx])
+        full = papf.prepare_scan(params, world_scan.scan(course, pose, ANGLES), ANGLES)
+        cull = papf.prepare_scan(params, world_scan.scan(sub, pose, ANGLES), ANGLES)
+        # any speed the period can reach (the cull's speed bound), any rider command
+        odom = od * (speed + sim.SPEED_MARGIN * jnp.abs(od[0]))
+        tick = lambda f: papf.tick_prepared(params, papf.init_state(), f, u, odom, sim.MODE_SC)[1]
+        return exact, tick(full), tick(cull)
+
+    return jax.vmap(one)(poses, speeds, usr, odom_dir)
+
+
+def test_culled_scan_leaves_the_controller_output_unchanged():
+    rng = np.random.default_rng(0)
+    m = P.controller_params().max_speed / P.controller_params().ball_radius
+    for name in world_course.STUDY_COURSES.values():
+        spec = world_course.load_course(name)
+        course = world_course.to_course(spec)
+        n = 256
+        poses = _poses(spec, n, rng)
+        speeds = rng.uniform(0, 1.2, n).astype(np.float32)
+        usr = rng.uniform(-m, m, (n, 3)).astype(np.float32)
+        od = rng.normal(0, 1, (n, 2))
+        od = (od / np.linalg.norm(od, axis=1, keepdims=True) * rng.uniform(0, 1, (n, 1))).astype(np.float32)
+        exact, full, cull = _compare(CFG, course, poses, speeds, usr, od)
+        assert np.all(np.asarray(exact)), name
+        for f, c in zip(full, cull):
+            np.testing.assert_array_equal(np.asarray(f), np.asarray(c), err_msg=name)
+
+
+def test_culled_loop_matches_the_full_loop():
+    specs = [world_course.load_course(n) for n in ("st_narrow", "zz_wide")]
+    courses = world_course.stack_courses(specs)
+    profiles = rider_profile.sample_population(jax.random.key(2), "all", 3)
+    table = trials.trial_table(3, 2, 1, (sim.MODE_NO_SC, sim.MODE_SC))
+    cfg = sim.SimConfig(max_seconds=6.0)
+    full_cfg = sim.SimConfig(max_seconds=6.0, cull_boxes=0, contact_boxes=0)
+    res = trials.run_trials(cfg, P.controller_params(), profiles, courses, table, seed=5, progress=False)
+    ref = trials.run_trials(full_cfg, P.controller_params(), profiles, courses, table, seed=5, progress=False)
+    for k in ("Ci", "Ct", "Cm", "failures", "completed", "fell", "diverged"):
+        np.testing.assert_array_equal(res[k], ref[k], err_msg=k)
+    assert np.min(ref["min_clearance"]) < 0.3  # the trials pass close to boxes
+    for k, v in ref.items():
+        np.testing.assert_allclose(res[k], v, rtol=1e-4, atol=1e-5, err_msg=k)
