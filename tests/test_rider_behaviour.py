@@ -73,18 +73,27 @@ def obs_at(pos, vel, yaw=0.0, torso=jnp.zeros(2), torso_rate=jnp.zeros(2), seat=
                seat, jnp.bool_(False))
 
 
+MAX_YAW_RATE = 1.2  # rad/s at full twist, as pure_jax.sim
+
+
 @partial(jax.jit, static_argnums=(2,))
 def kinematic_rollout(profile, course, steps):
-    """A point robot that moves exactly at the rider's intent (robot frame = world, yaw 0)."""
+    """A point robot that moves exactly at the rider's intent (robot frame) and turns at the
+    yaw rate of the rider's twist (full twist = MAX_YAW_RATE; starts facing +x)."""
+    ranges = tes_ranges(profile)
+
     def body(carry, key):
-        rs, pos, vel = carry
-        rs, a = act(profile, rs, obs_at(pos, vel), course, key, DT)
-        vel = rs.intent
+        rs, pos, vel, yaw = carry
+        rs, a = act(profile, rs, obs_at(pos, vel, yaw), course, key, DT)
+        c, s = jnp.cos(yaw), jnp.sin(yaw)
+        vel = jnp.stack([c * rs.intent[0] - s * rs.intent[1], s * rs.intent[0] + c * rs.intent[1]])
+        rng = jnp.where(a.twist_deg >= 0, ranges.yaw_right_deg, ranges.yaw_left_deg)
+        yaw = yaw - DT * MAX_YAW_RATE * jnp.clip(a.twist_deg / rng, -1.0, 1.0)  # twist right = clockwise
         pos = pos + vel * DT
-        return (rs, pos, vel), (pos, rs.intent, rs.target_speed, rs.progress, a.torso_torque)
+        return (rs, pos, vel, yaw), (pos, rs.intent, rs.target_speed, rs.progress, a.torso_torque)
     rs = init_rider(profile, course)
     keys = jax.random.split(jax.random.PRNGKey(0), steps)
-    _, out = jax.lax.scan(body, (rs, course.start[:2], jnp.zeros(2)), keys)
+    _, out = jax.lax.scan(body, (rs, course.start[:2], jnp.zeros(2), jnp.float32(0.0)), keys)
     return out
 
 

@@ -6,14 +6,21 @@ saturations) and finite always. Per control tick :func:`act`:
 1. **Progress** along the route polyline: the nearest point of the part of the route
    between the last progress ``s`` and ``s + PROGRESS_WINDOW`` (monotone by construction;
    the last segment extends past the route's end so the rider rides on over the finish).
-2. **Pursuit**: carrot at arc length ``s + 0.15 m + preview * |v|``. Direction ``d`` =
-   the carrot offset with its cross-track part (w.r.t. the route tangent) weighted by
-   ``steering_gain`` (1 = pure pursuit), normalised. The robot is driven
-   omnidirectionally along ``d``; heading is handled separately (step 6).
-3. **Speed**: ``v = softmin(preferred_speed, v_turn_i..., v_obs)`` (temperature 0.03 m/s).
+2. **Pursuit**: carrot at arc length ``s + 0.15 m + preview * |v|``. The offset to it is
+   taken from where the robot will be across the route after the rider's correction
+   takes effect: ``pos + t_ant (v . n) n`` with ``n`` the route normal and ``t_ant =
+   reaction_delay + 0.3 s`` (anticipation: a lead on the delayed lateral loop, as a rider
+   sees the robot drifting and corrects for it before it has drifted). Direction ``d`` =
+   that offset with its cross-track part weighted by ``steering_gain`` (1 = pure
+   pursuit), normalised. The robot is driven along ``d`` (lean in the robot frame, so
+   omnidirectionally where ``d`` and the heading differ); heading is handled in step 6.
+3. **Speed**: ``v = softmin(preferred_speed, v_align, v_turn_i..., v_obs)`` (temperature
+   0.03 m/s). ``v_align = preferred_speed * relu(cos e_d)`` with ``e_d`` the angle between
+   the robot's heading and ``d``: the rider drives forward, and waits for the robot to
+   face the way before going on (no speed at 90 degrees off).
    Each route corner i (turn angle theta_i, at arc distance d_i ahead) allows
    ``sqrt(v_c^2 + 2 decel (d_i - lookahead) / brake_judgement)`` (soft relu) with ``v_c =
-   sqrt(lat_accel * 0.4 m / (2 sin(theta_i / 2)))`` (the corner taken on that radius; the
+   sqrt(lat_accel * 0.6 m / (2 sin(theta_i / 2)))`` (the corner taken on that radius; the
    turn starts when the carrot reaches the corner); 0.2 m past a corner its limit lifts at
    4 (m/s)/m. The nearest box ahead (inside a 0.2 m half-width
    strip along ``d``, up to 7 m) at distance D allows ``sqrt(2 decel (D - 0.4 m) /
@@ -38,10 +45,47 @@ saturations) and finite always. Per control tick :func:`act`:
    (sagittal for pitch, frontal for roll): never above them. Sign convention (as in
    dynamics.plane): a positive torso torque pushes the lean (pitch forward, roll left)
    positive; seat moment = k lean + c lean_rate - torque.
-6. **Heading**: the rider twists to turn the robot's heading toward ``d``:
-   ``az = softsat(yaw_gain * heading_error)``, twist_deg = -az * (yaw range of that side),
-   first-order lag ``reaction_delay + 0.2`` s. Positive twist = to the right (clockwise),
-   see :mod:`pure_jax.rider.mapping`.
+6. **Heading**: the rider twists to face the route ahead, decisively, before and through
+   turns: a heading carrot at ``s + lookahead + 0.5 m`` (further than the pursuit's, so the
+   twist starts before the corner); with ``e`` the angle from the heading to it,
+   ``az = softsat(yaw_gain * e - 0.6 s * yaw_rate)`` (the rate term: the rider eases the
+   twist as the robot already turns, which damps the yaw loop), twist_deg = -az * (yaw
+   range of that side), first-order lag ``0.5 reaction_delay + 0.1`` s. Positive twist =
+   to the right (clockwise), see :mod:`pure_jax.rider.mapping`.
+
+Calibration
+-----------
+Calibrated so that the simulated study (``pure-jax study``, the node's defaults) shows the
+published study's findings (targets.md; docs/calibration.md has the table and the runs):
+
+- Heading (finding 2, shared-control trials complete in similar times): with shared
+  control the node blocks lateral motion toward any wall within about 0.7 m beside the
+  robot (the left/right strip), so in the 0.7-0.9 m paths the robot only goes where it
+  faces, and a rider who rounds a corner without turning the heading gets stuck. Real
+  riders twist the robot to face the path. ``yaw_gain`` base 0.3 -> 2.5 (full twist at
+  ~0.4 rad of error; profile.TRAIT_MODEL), twist lag ``reaction_delay + 0.2`` ->
+  ``0.5 reaction_delay + 0.1`` s (a twist is a quick torso rotation, not a planned
+  lean), heading target = a carrot ``HEADING_LEAD`` = 0.5 m beyond the pursuit carrot
+  (was the pursuit direction ``d``: it anticipates turns), ``YAW_DAMPING`` = 0.6 s (without
+  it the faster yaw loop rings at ~3 rad/s and shakes the robot sideways), and
+  ``v_align`` (``ALIGN_COS`` = 0: slow while the heading is off ``d``).
+- Lateral precision (finding 4, no-SC Ci): ``ANTICIPATION`` = 1.0 reaction_delay +
+  ``ANTICIPATION_EXTRA`` = 0.3 s of lateral lead (the delayed lateral loop otherwise
+  weaves by +-5 cm, the whole margin of a 0.60 m robot in a 0.70 m path);
+  torso ``jitter`` base 2.0 -> 0.4 Nm, capacity exponent -1.5 -> -1.0, spread 0.4 -> 0.3,
+  cap 12 -> 4 Nm (riders on PURE hold a straight line; torso noise of several Nm put
+  0.1-0.3 m/s of lateral command noise into every trial).
+- Stability (findings 1 and 2): ``torso_wn`` base 5.0 -> 3.5 rad/s, cap 10 -> 5
+  (profile.TRAIT_MODEL). Riders drawn above ~5.5 rad/s (short reaction delay, strong
+  trunk) set the lean loop through the ballbot oscillating: falls and failures in both
+  modes, and many more with shared control's counter-lean. The slower torso costs some
+  no-SC precision (no-SC Ci ~14 -> ~21 per trial).
+- Completion times (finding 4, Tc near the paper's): ``preferred_speed`` base 0.55 ->
+  0.70 m/s, ``CORNER_RADIUS_SCALE`` 0.4 -> 0.6 m (corners taken at ~0.4 m/s, not ~0.3).
+- Tried and rejected: ``feedback_gain`` 1.3 or ``torso_wn`` 7 rad/s (the lean loop
+  through the ballbot goes unstable), ``steering_gain`` 1.5-2 (weaves, slower), a
+  shorter ``preview`` (weaves), perceiving boxes along the heading target instead of
+  ``d`` (more collisions).
 """
 from __future__ import annotations
 
@@ -55,7 +99,7 @@ from pure_jax.rider.profile import RiderProfile, TesRanges, tes_ranges, torso_in
 
 PROGRESS_WINDOW = 0.5      # m of route searched ahead of the last progress per tick
 CARROT_MIN = 0.15          # m, lookahead at standstill
-CORNER_RADIUS_SCALE = 0.4  # m: a corner of turn angle theta is taken on radius 0.4/(2 sin(theta/2))
+CORNER_RADIUS_SCALE = 0.6  # m: a corner of turn angle theta is taken on radius 0.6/(2 sin(theta/2)) (calibrated, was 0.4)
 CORNER_PASSED = 0.2        # m past a corner before its limit starts to lift
 CORNER_RECOVERY = 4.0      # (m/s)/m: how fast the limit lifts afterwards
 PERCEPTION_HALF_WIDTH = 0.2  # m, strip along the travel direction that counts as "ahead"
@@ -69,7 +113,13 @@ NOISE_TAU = 0.3            # s, correlation time of the torso noise
 FEEDBACK_SPLIT = 0.05      # m/s, smoothness of the slower/faster split of the speed feedback
 TORSO_DAMPING = 0.9        # damping ratio of the torso under the rider's control (passive included)
 LEAN_ROM_FRACTION = 0.9    # desired lean soft-limited to 0.9 of half the ROM
-TWIST_LAG_EXTRA = 0.2      # s
+TWIST_LAG_DELAY = 0.5      # twist lag = 0.5 reaction_delay + 0.1 s (calibrated, was reaction_delay + 0.2)
+TWIST_LAG_EXTRA = 0.1      # s
+HEADING_LEAD = 0.5         # m: the heading carrot lies this far beyond the pursuit carrot (calibrated)
+YAW_DAMPING = 0.6          # s: twist eased off per rad/s of yaw rate already under way (calibrated)
+ALIGN_COS = 0.0            # speed falls to 0 as the heading error to d reaches acos(ALIGN_COS) = 90 deg
+ANTICIPATION = 1.0         # lateral anticipation time = 1.0 reaction_delay + 0.3 s (calibrated)
+ANTICIPATION_EXTRA = 0.3   # s
 DEFAULT_MAX_SPEED = LIVE_PARAMS["max_speed"].default
 _TINY = 1e-9
 
@@ -252,10 +302,13 @@ def act(profile: RiderProfile, rs: RiderState, obs, course, key, dt,
     s = jnp.maximum(_project(r, pos, rs.progress, PROGRESS_WINDOW), rs.progress)
     _, tangent = _point_at(r, s)
     lookahead = CARROT_MIN + profile.preview * speed
-    carrot, _ = _point_at(r, s + lookahead)
-    off = carrot - pos
-    along = jnp.sum(off * tangent)
+    # anticipation: the rider steers from where the robot will be once the correction
+    # takes effect (pos + vel * t_ant), a lead that damps the delayed lateral loop
+    t_ant = ANTICIPATION * profile.reaction_delay + ANTICIPATION_EXTRA
     normal = jnp.stack([-tangent[1], tangent[0]])
+    carrot, _ = _point_at(r, s + lookahead)
+    off = carrot - pos - t_ant * jnp.sum(vel * normal) * normal
+    along = jnp.sum(off * tangent)
     across = jnp.sum(off * normal)
     dvec = along * tangent + profile.steering_gain * across * normal
     dvec = jnp.where(jnp.sum(tangent * tangent) > 0.5, dvec, off)
@@ -270,7 +323,10 @@ def act(profile: RiderProfile, rs: RiderState, obs, course, key, dt,
     k2 = 2.0 * profile.decel / profile.brake_judgement
     eps = jnp.clip(k2 * (profile.reaction_delay / APPROACH_CROSSOVER) ** 2, 0.01, 1.0)
     v_obs = jnp.sqrt(k2) * gap / jnp.sqrt(jnp.abs(gap) + eps)
-    limits = jnp.concatenate([jnp.stack([profile.preferred_speed, v_obs]), v_turn])
+    # facing: the rider drives along the robot's heading, slowing while it still points away
+    align = jnp.sum(jnp.stack([jnp.cos(yaw), jnp.sin(yaw)]) * d)
+    v_align = profile.preferred_speed * _relu_s((align - ALIGN_COS) / (1.0 - ALIGN_COS), 0.05)
+    limits = jnp.concatenate([jnp.stack([profile.preferred_speed, v_obs, v_align]), v_turn])
     v_target = _relu_s(_softmin(limits, SPEED_SOFTMIN) + MAX_BACK_OFF) - MAX_BACK_OFF
     desired_world = v_target * d
 
@@ -311,12 +367,15 @@ def act(profile: RiderProfile, rs: RiderState, obs, course, key, dt,
     max_m = jnp.stack([profile.moment_sagittal_Nm, profile.moment_frontal_Nm])
     tau = max_m * softsat(tau / max_m)
 
-    # 6. heading
+    # 6. heading: face the route ahead (a heading carrot further along than the pursuit's)
     h = jnp.stack([jnp.cos(yaw), jnp.sin(yaw)])
-    err = jnp.arctan2(h[0] * d[1] - h[1] * d[0], jnp.sum(h * d))
-    az = softsat(profile.yaw_gain * err)
+    carrot_h, _ = _point_at(r, s + lookahead + HEADING_LEAD)
+    hv = carrot_h - pos
+    hd = hv / _norm(hv)
+    err = jnp.arctan2(h[0] * hd[1] - h[1] * hd[0], jnp.sum(h * hd))
+    az = softsat(profile.yaw_gain * err - YAW_DAMPING * jnp.asarray(obs.yaw_rate, jnp.float32))
     twist_target = -az * jnp.where(az > 0, ranges.yaw_left_deg, ranges.yaw_right_deg)
-    beta = 1.0 - jnp.exp(-dt / (profile.reaction_delay + TWIST_LAG_EXTRA))
+    beta = 1.0 - jnp.exp(-dt / (TWIST_LAG_DELAY * profile.reaction_delay + TWIST_LAG_EXTRA))
     twist = rs.twist + beta * (twist_target - rs.twist)
 
     new = RiderState(progress=s, lag=lag, noise=noise, twist=twist, intent=intent,

@@ -28,6 +28,13 @@ key), clipped to a plausible range (see :data:`TRAIT_MODEL`): less ROM and stren
 more torso jitter, slower reactions, a slower torso, gentler accelerations and a lower
 preferred speed; compliance is ``sigmoid(0.4 + 1.0 c + 0.8 z)``. Group differences come
 only from the anthropometrics; ``group`` itself is never read by the behaviour.
+
+Calibrated trait bases (docs/calibration.md, behaviour.py "Calibration"): preferred_speed
+0.55 -> 0.70 m/s (completion times), jitter 2.0 Nm (exponent -1.5, spread 0.4, cap 12) ->
+0.4 Nm (-1.0, 0.3, cap 4) (riders hold a straight line), yaw_gain 0.3 (cap 1) -> 2.5
+(range 1 to 6) (riders twist the robot decisively to face the path), torso_wn 5.0 (cap 10)
+-> 3.5 rad/s (cap 5) (above ~5.5 rad/s the rider's lean loop through the ballbot
+oscillates into collisions and falls, above all against shared control's counter-lean).
 """
 from __future__ import annotations
 
@@ -105,17 +112,17 @@ _CHOL = np.linalg.cholesky(CORRELATION)
 
 # Trait model: name -> (base, capacity exponent a, random log-SD s, lo, hi).
 TRAIT_MODEL = {
-    "preferred_speed": (0.55, 0.25, 0.15, 0.25, 1.0),   # m/s
+    "preferred_speed": (0.70, 0.25, 0.15, 0.25, 1.0),   # m/s (calibrated, was 0.55)
     "reaction_delay": (0.25, -0.50, 0.25, 0.10, 0.60),  # s
     "brake_judgement": (0.85, 0.20, 0.20, 0.40, 1.50),  # judged / true braking distance
     "steering_gain": (1.00, 0.00, 0.25, 0.50, 2.00),    # cross-track weight of the pursuit
     "preview": (1.00, 0.20, 0.20, 0.40, 2.00),          # s of lookahead at current speed
-    "jitter": (2.00, -1.50, 0.40, 0.30, 12.0),          # Nm, OU torso torque noise SD
+    "jitter": (0.40, -1.00, 0.30, 0.30, 4.0),           # Nm, OU torso torque noise SD (calibrated, was 2.0, -1.5, 0.4, 0.3, 12)
     "decel": (0.40, 0.30, 0.20, 0.15, 1.00),            # m/s^2 comfortable braking
     "lat_accel": (0.35, 0.30, 0.20, 0.15, 1.00),        # m/s^2 comfortable in turns
-    "torso_wn": (5.00, 0.30, 0.15, 2.00, 10.0),         # rad/s torso PD bandwidth
+    "torso_wn": (3.50, 0.30, 0.15, 2.00, 5.00),         # rad/s torso PD bandwidth (calibrated, was 5.0, cap 10)
     "feedback_gain": (0.75, 0.00, 0.20, 0.25, 2.00),    # lean per unit velocity error
-    "yaw_gain": (0.30, 0.00, 0.20, 0.10, 1.00),         # |az| per rad of heading error
+    "yaw_gain": (2.50, 0.00, 0.20, 1.00, 6.00),         # |az| per rad of heading error (calibrated, was 0.3, hi 1)
 }
 COMPLIANCE_MODEL = (0.4, 1.0, 0.8)  # sigmoid(b + a c + s z)
 TRAIT_FIELDS = tuple(TRAIT_MODEL) + ("compliance",)

@@ -91,12 +91,18 @@ def init_collisions(course) -> CollisionState:
 def box_distance(course, pos):
     """(signed distance (B,) from ``pos`` to each box, negative inside; unit outward normals
     (B, 2) in the world frame at the nearest point). Masked boxes: distance 1000 m."""
+    return box_distance_trig(course.box_center, course.box_half, jnp.cos(course.box_yaw), jnp.sin(course.box_yaw),
+                             course.box_mask, pos)
+
+
+def box_distance_trig(center, half, c, s, mask, pos):
+    """:func:`box_distance` from the boxes' centres, half sizes, cos and sin of their yaw and
+    mask (the closed loop computes the trigonometry once per rollout)."""
     pos = jnp.asarray(pos, jnp.float32)
-    c, s = jnp.cos(course.box_yaw), jnp.sin(course.box_yaw)
-    rel = pos[None, :] - course.box_center
+    rel = pos[None, :] - center
     px = c * rel[:, 0] + s * rel[:, 1]
     py = -s * rel[:, 0] + c * rel[:, 1]
-    hx, hy = course.box_half[:, 0], course.box_half[:, 1]
+    hx, hy = half[:, 0], half[:, 1]
     sx, sy = jnp.where(px >= 0, 1.0, -1.0), jnp.where(py >= 0, 1.0, -1.0)
     qx, qy = jnp.abs(px) - hx, jnp.abs(py) - hy
     ox, oy = jnp.maximum(qx, 0.0), jnp.maximum(qy, 0.0)
@@ -109,13 +115,18 @@ def box_distance(course, pos):
     nlx = jnp.where(outside, sx * ox / on, jnp.where(x_face, sx, 0.0))
     nly = jnp.where(outside, sy * oy / on, jnp.where(x_face, 0.0, sy))
     n = jnp.stack([c * nlx - s * nly, s * nlx + c * nly], -1)
-    sd = jnp.where(course.box_mask, sd, _FAR)
+    sd = jnp.where(mask, sd, _FAR)
     return sd, n
 
 
 def _contact_terms(course, pos, vel):
     sd, n = box_distance(course, pos)
-    depth = jnp.where(course.box_mask, jnp.maximum(ROBOT_RADIUS - sd, 0.0), 0.0)
+    return contact_terms_from(sd, n, course.box_mask, vel)
+
+
+def contact_terms_from(sd, n, mask, vel):
+    """(depth, n, v_in, fn) per box from the signed distances and normals of :func:`box_distance`."""
+    depth = jnp.where(mask, jnp.maximum(ROBOT_RADIUS - sd, 0.0), 0.0)
     v_in = -(n @ jnp.asarray(vel, jnp.float32))                      # approach speed (B,)
     ramp = jnp.minimum(depth / DAMPING_RAMP, 1.0)
     fn = jnp.where(depth > 0, jnp.maximum(CONTACT_STIFFNESS * depth + CONTACT_DAMPING * ramp * v_in, 0.0), 0.0)
@@ -138,6 +149,11 @@ def classify(peak_depth, peak_speed, push_time):
 def update_collisions(cs: CollisionState, course, pos, vel, dt) -> CollisionState:
     """Advances the accounting by one step of ``dt`` s at robot centre ``pos`` and velocity ``vel``."""
     depth, _, v_in, fn = _contact_terms(course, pos, vel)
+    return update_from_terms(cs, depth, v_in, fn, dt)
+
+
+def update_from_terms(cs: CollisionState, depth, v_in, fn, dt) -> CollisionState:
+    """:func:`update_collisions` from the contact terms of :func:`contact_terms_from`."""
     touching = depth > 0
     started = cs.klass > NONE
     active = touching & ~cs.closed                      # inside the first episode (or starting it)
@@ -182,8 +198,13 @@ def soft_penetration(course, pos, scale: float = 0.01):
     """Smooth penalty (m): sum over boxes of scale * softplus((R - sd) / scale); ~ the penetration
     depth when in contact, decaying to 0 within a few cm outside. Masked boxes add nothing."""
     sd, _ = box_distance(course, pos)
+    return soft_penetration_from(sd, course.box_mask, scale)
+
+
+def soft_penetration_from(sd, mask, scale: float = 0.01):
+    """:func:`soft_penetration` from the signed distances of :func:`box_distance`."""
     pen = scale * jax.nn.softplus((ROBOT_RADIUS - sd) / scale)
-    return jnp.sum(jnp.where(course.box_mask, pen, 0.0))
+    return jnp.sum(jnp.where(mask, pen, 0.0))
 
 
 def soft_counts(cs: CollisionState, scale: float = 0.05):
