@@ -30,7 +30,7 @@ import numpy as np
 
 class Weights(NamedTuple):
     ci: float = 1.0
-    time: float = 4.0
+    time: float = 15.0
     intrusion: float = 0.5
     oscillation: float = 0.02
     effort: float = 0.5
@@ -40,10 +40,12 @@ class Weights(NamedTuple):
 #: Per-group defaults. Manual wheelchair users asked for responsiveness (half chose no
 #: shared control on the easier course): more weight on time and intrusion. Able-bodied
 #: riders preferred safety (haptic plus alarm): collisions dominate.
+#: The time weights make a 5 % slowdown cost 0.5 to 1 Ci, and a trial that never
+#: finishes cost as much as 10 to 20 touches: parameters that stop riders are not safe.
 GROUP_WEIGHTS = {
-    "abu": Weights(ci=1.0, time=3.0, intrusion=0.3, oscillation=0.02, effort=0.3),
-    "mwcu": Weights(ci=1.0, time=6.0, intrusion=0.8, oscillation=0.03, effort=0.6),
-    "all": Weights(ci=1.0, time=4.0, intrusion=0.5, oscillation=0.02, effort=0.5),
+    "abu": Weights(ci=1.0, time=10.0, intrusion=0.3, oscillation=0.02, effort=0.3),
+    "mwcu": Weights(ci=1.0, time=20.0, intrusion=0.8, oscillation=0.03, effort=0.6),
+    "all": Weights(ci=1.0, time=15.0, intrusion=0.5, oscillation=0.02, effort=0.5),
 }
 
 

@@ -51,12 +51,12 @@ class TuneConfig:
     heldout_riders: int = 8
     heldout_courses: tuple = ("st_wide", "st_narrow", "zz_wide", "zz_narrow", "gen:st:101", "gen:zz:102")
     heldout_trials: int = 1
-    max_seconds: float = 40.0
+    max_seconds: float = 50.0       # training horizon; held-out trials get the evaluation horizon (60 s)
     popsize: int = 6                # CMA-ES
     es_sigma: float = 0.6           # in z units
-    lr: float = 0.25                # Adam, in z units
-    temperature0: float = 0.3       # temperature of the smooth controller at step 0 (1 = 1 m, 1 M, ...) ...
-    temperature1: float = 0.02      # ... and at the last step (geometric schedule toward the exact form)
+    lr: float = 0.1                 # Adam, in z units
+    temperature0: float = 0.05      # temperature of the smooth controller at step 0 (1 = 1 m, 1 M, ...) ...
+    temperature1: float = 0.005     # ... and at the last step (geometric schedule toward the exact form)
     eval_every: int = 4             # exact objective on the monitor batch, every so many steps
 
     @classmethod
@@ -186,7 +186,7 @@ class Problem:
     def heldout(self, values: dict, progress=True) -> dict:
         """Defaults-style report (sc and no_sc) of ``values`` on held-out riders and courses."""
         from optimise.evaluate import evaluate
-        out, _, _ = evaluate(self.sim_cfg, values, self.heldout_profiles, self.heldout_specs,
+        out, _, _ = evaluate(sim.SimConfig(), values, self.heldout_profiles, self.heldout_specs,
                              self.cfg.heldout_trials, self.seed + 4242, progress=progress)
         return out
 
