@@ -130,8 +130,7 @@ def fig_tc_ci(study, path):
             means = [study["courses"][c][label][key] for c in COURSE_CODES]
             ses = [study["courses"][c][label][key + "_se"] for c in COURSE_CODES]
             ax.bar(x + (j - 0.5) * 0.38, means, 0.38, yerr=ses, capsize=3, label=name)
-        paper_x = x
-        ax.set_xticks(paper_x, COURSE_CODES)
+        ax.set_xticks(x, COURSE_CODES)
         ax.set_ylabel(unit)
         ax.grid(axis="y", alpha=0.3)
     axes[0].legend()
