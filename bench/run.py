@@ -170,12 +170,19 @@ def gradient_ratio(batch: int = 128, seconds: float = 2.0) -> dict:
         ref = objective.Reference(jnp.full(batch, 30.0), jnp.full(batch, 20.0))
         return objective.combine(objective.smooth_terms(res, ref, w, seconds), w, 1.0 - res["diverged"])
 
+    # design.md: measure forward (jacfwd: 5 tangents batched) and reverse mode (grad through the
+    # fixed-length scan), check they agree, report the cheaper one.
     f = jax.jit(value)
-    g = jax.jit(jax.jacfwd(value))
+    fwd = jax.jit(jax.jacfwd(value))
+    rev = jax.jit(jax.grad(value))
     _, t_f, _ = _time(f, z)
-    _, t_g, _ = _time(g, z)
-    return {"gradient_cost_ratio": t_g / t_f, "eval_s": t_f, "grad_s": t_g, "batch": batch, "params": len(names),
-            "mode": "forward (jacfwd)"}
+    _, t_fwd, g_fwd = _time(fwd, z)
+    _, t_rev, g_rev = _time(rev, z)
+    agree = float(jnp.max(jnp.abs(g_fwd - g_rev)) / (jnp.max(jnp.abs(g_fwd)) + 1e-30))
+    best = "forward (jacfwd)" if t_fwd <= t_rev else "reverse (grad)"
+    return {"gradient_cost_ratio": min(t_fwd, t_rev) / t_f, "forward_cost_ratio": t_fwd / t_f,
+            "reverse_cost_ratio": t_rev / t_f, "forward_reverse_max_rel_diff": agree, "eval_s": t_f,
+            "grad_s": min(t_fwd, t_rev), "batch": batch, "params": len(names), "mode": best}
 
 
 def matmul_peak_flops() -> float:
