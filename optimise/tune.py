@@ -124,32 +124,31 @@ class Problem:
         self.profiles = profiles
         self.n_riders = int(np.shape(profiles.weight_kg)[0])
         self.train_specs = _course_specs(cfg.train_courses)
-        self.heldout_specs = _course_specs(cfg.heldout_courses)
-        n_box = max(max(len(s.boxes) for s in self.train_specs + self.heldout_specs), 1)
-        n_route = max(len(s.route) for s in self.train_specs + self.heldout_specs)
-        self.train_courses = world_course.stack_courses(self.train_specs, n_box, n_route)
-        self.heldout_courses = world_course.stack_courses(self.heldout_specs, n_box, n_route)
+        self.heldout_specs = _course_specs(cfg.heldout_courses)  # evaluate() stacks these itself
+        self.train_courses = world_course.stack_courses(self.train_specs)
         self.heldout_profiles = heldout_profiles if heldout_profiles is not None else profiles
         self._refs: dict[int, Any] = {}
 
     # -- trial batches ---------------------------------------------------------------
+    def _sc_table(self, course_indices, trial: int) -> trials.TrialTable:
+        """Every training rider on each of ``course_indices``, shared control on, rider-major."""
+        r, c = np.meshgrid(np.arange(self.n_riders), np.asarray(course_indices), indexing="ij")
+        r, c = r.ravel(), c.ravel()
+        return trials.TrialTable(r, c, np.full_like(r, trial), np.full_like(r, sim.MODE_SC))
+
     def step_table(self, step: int) -> trials.TrialTable:
         """Every training rider on ``courses_per_step`` courses, rotating with the step."""
         n_c = len(self.train_specs)
         chosen = [(step * self.cfg.courses_per_step + j) % n_c for j in range(min(self.cfg.courses_per_step, n_c))]
-        r, c = np.meshgrid(np.arange(self.n_riders), np.asarray(chosen), indexing="ij")
-        r, c = r.ravel(), c.ravel()
-        return trials.TrialTable(r, c, np.full_like(r, step), np.full_like(r, sim.MODE_SC))
+        return self._sc_table(chosen, step)
 
     def monitor_table(self) -> trials.TrialTable:
         """A fixed batch (every training rider on every training course) on which every
         method's iterates are scored with the exact objective, comparably."""
-        r, c = np.meshgrid(np.arange(self.n_riders), np.arange(len(self.train_specs)), indexing="ij")
-        r, c = r.ravel(), c.ravel()
-        return trials.TrialTable(r, c, np.full_like(r, 10_000), np.full_like(r, sim.MODE_SC))
+        return self._sc_table(np.arange(len(self.train_specs)), 10_000)
 
-    def keys(self, table, salt: int):
-        return trials.trial_keys(self.seed * 1000003 + salt, table)
+    def keys(self, table):
+        return trials.trial_keys(self.seed * 1000003, table)
 
     def reference(self, step: int, table) -> objective.Reference:
         """No-shared-control figures of the same trials (independent of the tuned parameters)."""
@@ -157,7 +156,7 @@ class Problem:
             res = sim.batched_rollout(self.sim_cfg, P.controller_params(self.base),
                                       jnp.full(len(table.rider), sim.MODE_NO_SC, jnp.int32),
                                       trials.take(self.profiles, table.rider),
-                                      trials.take(self.train_courses, table.course), self.keys(table, 0))
+                                      trials.take(self.train_courses, table.course), self.keys(table))
             res = jax.device_get(res)._asdict()
             self._refs[step] = objective.make_reference(res, table.course)
         return self._refs[step]
@@ -170,7 +169,7 @@ class Problem:
         table = self.step_table(step)
         ref = self.reference(step, table)
         prof, courses = trials.take(self.profiles, table.rider), trials.take(self.train_courses, table.course)
-        keys = self.keys(table, 0)
+        keys = self.keys(table)
         return _smooth_vg(self.sim_cfg, self.names, _freeze(self.base), self.w, jnp.asarray(z), prof, courses, keys,
                           ref, jnp.float32(temperature))
 
@@ -181,7 +180,7 @@ class Problem:
         ref = self.reference(step, table)
         prof, courses = trials.take(self.profiles, table.rider), trials.take(self.train_courses, table.course)
         return _exact_population(self.sim_cfg, self.names, _freeze(self.base), self.w, jnp.asarray(zs), prof,
-                                 courses, self.keys(table, 0), ref)
+                                 courses, self.keys(table), ref)
 
     def heldout(self, values: dict, progress=True) -> dict:
         """Defaults-style report (sc and no_sc) of ``values`` on held-out riders and courses."""

@@ -431,7 +431,7 @@ def _result(cfg: SimConfig, course, s: LoopState, body) -> TrialResult:
     obs = get_backend(cfg.backend).observe(s.phys)
     fell = obs.fallen & ~obs.diverged
     # A fall is a failure (formats.md); a collision failure that ended the trial is already counted.
-    failures = jnp.minimum(coll_failures + jnp.where(fell & (coll_failures == 0), 1, 0), coll_failures + 1)
+    failures = coll_failures + jnp.where(fell & (coll_failures == 0), 1, 0)
     f = lambda x: jnp.asarray(x, _float())
     n = jnp.maximum(s.acc.active_ticks, 1.0)
     ci = f(touches) + 3.0 * f(moves) + 9.0 * f(failures)
