@@ -22,7 +22,7 @@ saturations) and finite always. Per control tick :func:`act`:
    ``sqrt(v_c^2 + 2 decel (d_i - lookahead) / brake_judgement)`` (soft relu) with ``v_c =
    sqrt(lat_accel * 0.6 m / (2 sin(theta_i / 2)))`` (the corner taken on that radius; the
    turn starts when the carrot reaches the corner); 0.2 m past a corner its limit lifts at
-   4 (m/s)/m. The nearest box ahead (inside a 0.2 m half-width
+   4 (m/s)/m. The nearest box ahead (perceived at 20 Hz in the closed loop, see _box_ahead) (inside a 0.2 m half-width
    strip along ``d``, up to 7 m) at distance D allows ``sqrt(2 decel (D - 0.4 m) /
    brake_judgement)``. brake_judgement < 1 (braking distance under-estimated) brakes late.
 4. **Reaction delay**: the desired world velocity passes through a cascade of 4 first-order
@@ -99,7 +99,10 @@ from pure_jax.rider.profile import RiderProfile, TesRanges, tes_ranges, torso_in
 
 PROGRESS_WINDOW = 0.5      # m of route searched ahead of the last progress per tick
 CARROT_MIN = 0.15          # m, lookahead at standstill
-CORNER_RADIUS_SCALE = 0.6  # m: a corner of turn angle theta is taken on radius 0.6/(2 sin(theta/2)) (calibrated, was 0.4)
+CORNER_CUT = 0.08         # m: each corner is rounded so that its arc passes this far inside the vertex
+CORNER_SPEED_SCALE = 1.0   # corner speed sqrt(scale * lat_accel * rho) on the rounded radius rho
+LATERAL_GAIN = 0.5         # 1/s: sideways correction per m of predicted cross-track error (x steering_gain) (calibrated)
+LATERAL_MAX = 0.3          # m/s: the most sideways correction a rider asks for
 CORNER_PASSED = 0.2        # m past a corner before its limit starts to lift
 CORNER_RECOVERY = 4.0      # (m/s)/m: how fast the limit lifts afterwards
 PERCEPTION_HALF_WIDTH = 0.2  # m, strip along the travel direction that counts as "ahead"
@@ -119,7 +122,7 @@ HEADING_LEAD = 0.5         # m: the heading carrot lies this far beyond the purs
 YAW_DAMPING = 0.6          # s: twist eased off per rad/s of yaw rate already under way (calibrated)
 ALIGN_COS = 0.0            # speed falls to 0 as the heading error to d reaches acos(ALIGN_COS) = 90 deg
 ANTICIPATION = 1.0         # lateral anticipation time = 1.0 reaction_delay + 0.3 s (calibrated)
-ANTICIPATION_EXTRA = 0.3   # s
+ANTICIPATION_EXTRA = 0.6   # s (calibrated, was 0.3)
 DEFAULT_MAX_SPEED = LIVE_PARAMS["max_speed"].default
 _TINY = 1e-9
 
@@ -215,20 +218,76 @@ def _project(r: _Route, p, s_prev, window):
     return jnp.where(jnp.any(ok), s[best], s_prev)
 
 
-def _corner_limits(r: _Route, s, lookahead, profile):
-    """Speed allowed now by each corner of the route (m/s), (S-1,).
+class _Corners(NamedTuple):
+    """The rider's rounded corners, one per route vertex between two valid segments, (S-1,)."""
+    vertex_s: Any    # arc length of the vertex along the polyline
+    half: Any        # half length of the rounded part (tangent length t), 0 where no corner
+    radius: Any      # arc radius (large for a slight bend)
+    angle: Any       # signed turn angle (rad, positive = left)
+    start: Any       # (S-1, 2) arc start point (on the incoming segment, t before the vertex)
+    centre: Any      # (S-1, 2) arc centre
+    d0: Any          # (S-1, 2) incoming direction
 
-    The rider wants to be at the corner's speed when the turn starts, i.e. when the
-    carrot (``lookahead`` ahead) reaches the corner.
+
+def _corners(r: _Route) -> _Corners:
+    """Each corner rounded by an arc whose midpoint lies ``CORNER_CUT`` inside the vertex.
+
+    A rider in a narrow path does not ride the polyline's sharp corner: they round it,
+    cutting in by about the room the path leaves (the inner corner of a 0.70 m path is
+    0.495 m from the vertex of a 90 degree turn, the robot needs 0.30 m). A fixed cut
+    gives the radius per turn angle theta: ``rho = cut / (sec(theta / 2) - 1)``; the arc
+    is limited to 0.45 of either segment.
     """
     d0, d1 = r.dir[:-1], r.dir[1:]
     ok = r.valid[:-1] & r.valid[1:]
-    chord = jnp.sqrt(jnp.sum((d1 - d0) ** 2, axis=-1) + 1e-12)   # 2 sin(theta / 2)
-    vc2 = profile.lat_accel * CORNER_RADIUS_SCALE / (jnp.where(ok, chord, 0.0) + 1e-3)
-    dist = r.cum[1:-1] - s
-    v = (jnp.sqrt(vc2 + 2.0 * profile.decel * _relu_s(dist - lookahead) / profile.brake_judgement)
-         + CORNER_RECOVERY * _relu_s(-dist - CORNER_PASSED))
-    return jnp.where(ok, v, 10.0)
+    cos = jnp.clip(jnp.sum(d0 * d1, axis=-1), -1.0, 1.0)
+    sin = d0[:, 0] * d1[:, 1] - d0[:, 1] * d1[:, 0]
+    theta = jnp.arctan2(jnp.abs(sin), cos)
+    half_theta = 0.5 * theta
+    tan_h = jnp.tan(jnp.minimum(half_theta, 1.4))
+    sec_m1 = 1.0 / jnp.cos(jnp.minimum(half_theta, 1.4)) - 1.0
+    rho = CORNER_CUT / jnp.maximum(sec_m1, 1e-6)
+    seg_len = r.cum[1:] - r.cum[:-1]
+    t_max = 0.45 * jnp.minimum(seg_len[:-1], seg_len[1:])
+    t = jnp.where(ok & (theta > 1e-3), jnp.minimum(rho * tan_h, t_max), 0.0)
+    rho = t / jnp.maximum(tan_h, 1e-6)
+    sign = jnp.where(sin >= 0.0, 1.0, -1.0)
+    vertex = r.a[1:]
+    start = vertex - d0 * t[:, None]
+    n0 = sign[:, None] * jnp.stack([-d0[:, 1], d0[:, 0]], -1)
+    centre = start + rho[:, None] * n0
+    return _Corners(r.cum[1:-1], t, jnp.where(t > 0, rho, 1e3), sign * theta, start, centre, d0)
+
+
+def _reference(r: _Route, k: _Corners, s):
+    """The rider's reference point and unit tangent at polyline arc length ``s``: the
+    polyline, with each corner's stretch [vertex - t, vertex + t] mapped onto its arc."""
+    p, tangent = _point_at(r, s)
+    delta = s - k.vertex_s
+    inside = jnp.abs(delta) < k.half
+    i = jnp.argmin(jnp.where(inside, jnp.abs(delta) - k.half, jnp.inf))
+    on_arc = inside[i]
+    u = (delta[i] + k.half[i]) / jnp.maximum(2.0 * k.half[i], 1e-6)
+    phi = u * k.angle[i]
+    c, sn = jnp.cos(phi), jnp.sin(phi)
+    rel = k.start[i] - k.centre[i]
+    p_arc = k.centre[i] + jnp.stack([c * rel[0] - sn * rel[1], sn * rel[0] + c * rel[1]])
+    t_arc = jnp.stack([c * k.d0[i, 0] - sn * k.d0[i, 1], sn * k.d0[i, 0] + c * k.d0[i, 1]])
+    return jnp.where(on_arc, p_arc, p), jnp.where(on_arc, t_arc, tangent)
+
+
+def _corner_limits(r: _Route, k: _Corners, s, lead, profile):
+    """Speed allowed now by each corner of the route (m/s), (S-1,).
+
+    The rider wants to be at the corner's speed ``sqrt(lat_accel * rho)`` (its rounded
+    radius) when the arc starts, ``lead`` (m) ahead of where they are now; 0.2 m past the
+    corner the limit lifts at 4 (m/s)/m.
+    """
+    vc2 = profile.lat_accel * CORNER_SPEED_SCALE * k.radius
+    dist = k.vertex_s - k.half - s
+    v = (jnp.sqrt(vc2 + 2.0 * profile.decel * _relu_s(dist - lead) / profile.brake_judgement)
+         + CORNER_RECOVERY * _relu_s(s - k.vertex_s - k.half - CORNER_PASSED))
+    return jnp.where(k.half > 0, v, 10.0)
 
 
 def _box_ahead(course, pos, d):
@@ -236,6 +295,13 @@ def _box_ahead(course, pos, d):
 
     A slab test of the ray from ``pos`` against each box grown, in its own axes, by the
     strip's half-width (the bounding box of box + strip cross-section); 0 when inside.
+
+    Perception rate (a modelling choice): a rider perceives at tens of Hz, not at the
+    node's 200 Hz. The closed loop (pure_jax.sim) calls this once per scan period (20 Hz),
+    on the first tick, along that tick's ``d``, and for the period's other ticks passes
+    ``act`` (``box_ahead=``) the held distance minus the distance travelled along that
+    ``d`` since (clipped to [0, 7 m]; 7 m, nothing ahead, stays 7 m). Without
+    ``box_ahead``, ``act`` perceives every tick.
     """
     w = PERCEPTION_HALF_WIDTH
     c = jnp.asarray(course.box_center, jnp.float32)
@@ -283,11 +349,13 @@ def init_rider(profile: RiderProfile, course) -> RiderState:
 
 
 def act(profile: RiderProfile, rs: RiderState, obs, course, key, dt,
-        max_speed=DEFAULT_MAX_SPEED, ranges: TesRanges | None = None):
+        max_speed=DEFAULT_MAX_SPEED, ranges: TesRanges | None = None, box_ahead=None):
     """One control tick of the rider: (new RiderState, RiderAction).
 
     ``max_speed`` (m/s) is the node's max_speed the rider learned the lean scale under
     (default the node's 1.0); ``ranges`` the TES ranges in use (default tes_ranges(profile)).
+    ``box_ahead``: optional ``(pos, d) -> distance`` replacing :func:`_box_ahead` (the closed
+    loop passes the rider's 20 Hz perception, see there).
     """
     if ranges is None:
         ranges = tes_ranges(profile)
@@ -297,26 +365,32 @@ def act(profile: RiderProfile, rs: RiderState, obs, course, key, dt,
     vel = jnp.asarray(obs.vel, jnp.float32)
     speed = _norm(vel)
 
-    # 1-2. progress and pursuit
+    # 1-2. progress and steering: follow the rounded route's tangent, correcting sideways
     r = _route(course)
+    corners = _corners(r)
     s = jnp.maximum(_project(r, pos, rs.progress, PROGRESS_WINDOW), rs.progress)
-    _, tangent = _point_at(r, s)
     lookahead = CARROT_MIN + profile.preview * speed
     # anticipation: the rider steers from where the robot will be once the correction
-    # takes effect (pos + vel * t_ant), a lead that damps the delayed lateral loop
+    # takes effect (pos + vel * t_ant, at progress s + speed * t_ant), a lead that damps
+    # the delayed lateral loop
     t_ant = ANTICIPATION * profile.reaction_delay + ANTICIPATION_EXTRA
+    s_ant = s + t_ant * speed
+    ref, tangent_ant = _reference(r, corners, s_ant)
+    cross = jnp.sum((pos + t_ant * vel - ref) * jnp.stack([-tangent_ant[1], tangent_ant[0]]))
+    v_lat = -LATERAL_MAX * softsat(profile.steering_gain * LATERAL_GAIN * cross / LATERAL_MAX)
+    tangent = tangent_ant
     normal = jnp.stack([-tangent[1], tangent[0]])
-    carrot, _ = _point_at(r, s + lookahead)
-    off = carrot - pos - t_ant * jnp.sum(vel * normal) * normal
-    along = jnp.sum(off * tangent)
-    across = jnp.sum(off * normal)
-    dvec = along * tangent + profile.steering_gain * across * normal
-    dvec = jnp.where(jnp.sum(tangent * tangent) > 0.5, dvec, off)
+    dvec = profile.preferred_speed * tangent + v_lat * normal
     d = dvec / _norm(dvec)
 
     # 3. speed
-    v_turn = _corner_limits(r, s, lookahead, profile)
-    gap = _box_ahead(course, pos, d) - STOP_MARGIN
+    v_turn = _corner_limits(r, corners, s, lookahead, profile)
+    gap = (_box_ahead(course, pos, d) if box_ahead is None else box_ahead(pos, d)) - STOP_MARGIN
+    # boxes beyond the next turn are the wall where the path turns, not something in the
+    # way: the corner's own speed limit handles them (else a rider held up at a corner
+    # brakes for the outer wall and never goes round)
+    next_turn = jnp.min(jnp.where((corners.half > 0) & (corners.vertex_s > s), corners.vertex_s - s, 1e3))
+    gap = jnp.where(gap + STOP_MARGIN > next_turn + PERCEPTION_HALF_WIDTH, PERCEPTION_RANGE, gap)
     # signed smooth sqrt: ~sqrt(2 a gap / bj) ahead of the stop point, negative (back off) past it
     # near the stop point the approach gain is APPROACH_CROSSOVER / reaction_delay (a rider
     # adapts the gain to the delay, as in the crossover model), so the stop does not ring
@@ -328,7 +402,7 @@ def act(profile: RiderProfile, rs: RiderState, obs, course, key, dt,
     v_align = profile.preferred_speed * _relu_s((align - ALIGN_COS) / (1.0 - ALIGN_COS), 0.05)
     limits = jnp.concatenate([jnp.stack([profile.preferred_speed, v_obs, v_align]), v_turn])
     v_target = _relu_s(_softmin(limits, SPEED_SOFTMIN) + MAX_BACK_OFF) - MAX_BACK_OFF
-    desired_world = v_target * d
+    desired_world = v_target * tangent + v_lat * normal
 
     # 4. reaction delay (Erlang cascade)
     alpha = 1.0 - jnp.exp(-dt * N_LAG / jnp.maximum(profile.reaction_delay, 1e-3))
@@ -369,7 +443,7 @@ def act(profile: RiderProfile, rs: RiderState, obs, course, key, dt,
 
     # 6. heading: face the route ahead (a heading carrot further along than the pursuit's)
     h = jnp.stack([jnp.cos(yaw), jnp.sin(yaw)])
-    carrot_h, _ = _point_at(r, s + lookahead + HEADING_LEAD)
+    carrot_h, _ = _reference(r, corners, s + lookahead + HEADING_LEAD)
     hv = carrot_h - pos
     hd = hv / _norm(hv)
     err = jnp.arctan2(h[0] * hd[1] - h[1] * hd[0], jnp.sum(h * hd))

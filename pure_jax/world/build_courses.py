@@ -7,8 +7,9 @@ wall's face is the centre line offset by half the width (mitred at the corners),
 width is measured between box faces. Along each face the wall is a row of individual
 cardboard boxes, about 0.40 m along the wall and 0.30 m deep (a face segment of length S gets
 round(S / 0.40) boxes of equal length), each one obstacle for collision accounting. At the
-outside of a turn (over 25 degrees) a 0.30 x 0.30 corner box closes the wall; at the inside the two rows
-overlap behind the face. A narrowing (a "pinch") pushes the box(es) nearest a point of the
+outside of a turn (over 25 degrees) a 0.30 x 0.30 corner box closes the wall; at the inside the next row's first box holds the
+corner and the incoming row stops 5 cm short of it (behind the face the rows overlap), so that
+grazing an inside corner touches one box, not two. A narrowing (a "pinch") pushes the box(es) nearest a point of the
 route inwards on each side, so that the gap between the two faces there is the narrowing's
 width. The walls end at the finish line, which spans the path across its end; the route runs
 on 0.6 m past it (so the rider crosses it) and starts at the start pose.
@@ -37,6 +38,7 @@ from pure_jax.world.course import (BUILTIN_COURSES, COURSES_DIR, ROUTE_CLEARANCE
 
 BOX_LEN = 0.40     # along the wall
 BOX_DEPTH = 0.30   # across the wall
+INNER_GAP = 0.05   # m the incoming row stops short of an inside corner (the next row's box holds it)
 OVERRUN = 0.60     # route beyond the finish line
 BACK = 0.40        # walls start this far behind the start
 FAMILIES = ("corridor", "turns", "narrowing", "doorway", "obstacle", "st", "zz")
@@ -79,6 +81,13 @@ def _wall(face: np.ndarray, side: int) -> tuple[list, list]:
         if s < 1e-6:
             continue
         u = seg / s
+        if i + 1 < n_seg:
+            # inside of a turn: the next row's first box holds the corner; this row stops
+            # INNER_GAP short of it, so that grazing the corner touches one box, not two
+            u2 = _unit(face[i + 2] - face[i + 1])
+            if side * (u[0] * u2[1] - u[1] * u2[0]) > math.sin(math.radians(25)):
+                s -= INNER_GAP
+                seg = u * s
         o = side * _left(u)
         n = max(1, int(round(s / BOX_LEN)))
         ln = s / n
