@@ -96,10 +96,14 @@ import jax.numpy as jnp
 
 from pure_jax.params import LIVE_PARAMS
 from pure_jax.rider.profile import RiderProfile, TesRanges, tes_ranges, torso_inertia, trunk_model
+from pure_jax.world.collisions import ROBOT_RADIUS
 
 PROGRESS_WINDOW = 0.5      # m of route searched ahead of the last progress per tick
 CARROT_MIN = 0.15          # m, lookahead at standstill
-CORNER_CUT = 0.08         # m: each corner is rounded so that its arc passes this far inside the vertex
+ROOM_SAMPLES = 128         # route points the rider knows the room at
+ROOM_TIME = 0.09           # s: a spot with room x beside the robot is passed at x / ROOM_TIME at most (calibrated)
+CORNER_MARGIN = 0.12      # m the rider keeps from an inside corner when rounding it (calibrated)
+CORNER_CUT_MIN, CORNER_CUT_MAX = 0.02, 0.08  # m: limits of how far inside the vertex the arc passes
 CORNER_SPEED_SCALE = 1.0   # corner speed sqrt(scale * lat_accel * rho) on the rounded radius rho
 LATERAL_GAIN = 0.5         # 1/s: sideways correction per m of predicted cross-track error (x steering_gain) (calibrated)
 LATERAL_MAX = 0.3          # m/s: the most sideways correction a rider asks for
@@ -135,6 +139,9 @@ class RiderState(NamedTuple):
     intent: Any         # (2,) m/s robot frame: the delayed desired velocity (diagnostic)
     target_speed: Any   # () m/s: the undelayed speed the rider wants now (diagnostic)
     desired_lean: Any   # (2,) rad (pitch, roll) the torso is steered to (diagnostic)
+    corner_cut: Any     # (S-1,) m each corner is cut by (planned once, from the room there)
+    room_s: Any         # (ROOM_SAMPLES,) m arc length of the route points the room is known at
+    room: Any           # (ROOM_SAMPLES,) m room beside the robot there (clearance less the radius)
 
 
 class RiderAction(NamedTuple):
@@ -229,14 +236,13 @@ class _Corners(NamedTuple):
     d0: Any          # (S-1, 2) incoming direction
 
 
-def _corners(r: _Route) -> _Corners:
-    """Each corner rounded by an arc whose midpoint lies ``CORNER_CUT`` inside the vertex.
+def _corners(r: _Route, cut) -> _Corners:
+    """Each corner rounded by an arc whose midpoint lies ``cut`` (S-1,) inside the vertex.
 
     A rider in a narrow path does not ride the polyline's sharp corner: they round it,
-    cutting in by about the room the path leaves (the inner corner of a 0.70 m path is
-    0.495 m from the vertex of a 90 degree turn, the robot needs 0.30 m). A fixed cut
-    gives the radius per turn angle theta: ``rho = cut / (sec(theta / 2) - 1)``; the arc
-    is limited to 0.45 of either segment.
+    cutting in by the room the path leaves (:func:`plan_corner_cuts`). The cut gives the
+    radius per turn angle theta: ``rho = cut / (sec(theta / 2) - 1)``; the arc is limited
+    to 0.45 of either segment.
     """
     d0, d1 = r.dir[:-1], r.dir[1:]
     ok = r.valid[:-1] & r.valid[1:]
@@ -246,7 +252,7 @@ def _corners(r: _Route) -> _Corners:
     half_theta = 0.5 * theta
     tan_h = jnp.tan(jnp.minimum(half_theta, 1.4))
     sec_m1 = 1.0 / jnp.cos(jnp.minimum(half_theta, 1.4)) - 1.0
-    rho = CORNER_CUT / jnp.maximum(sec_m1, 1e-6)
+    rho = cut / jnp.maximum(sec_m1, 1e-6)
     seg_len = r.cum[1:] - r.cum[:-1]
     t_max = 0.45 * jnp.minimum(seg_len[:-1], seg_len[1:])
     t = jnp.where(ok & (theta > 1e-3), jnp.minimum(rho * tan_h, t_max), 0.0)
@@ -257,6 +263,53 @@ def _corners(r: _Route) -> _Corners:
     n0 = sign[:, None] * jnp.stack([-d0[:, 1], d0[:, 0]], -1)
     centre = start + rho[:, None] * n0
     return _Corners(r.cum[1:-1], t, jnp.where(t > 0, rho, 1e3), sign * theta, start, centre, d0)
+
+
+def plan_corner_cuts(course):
+    """How far the rider cuts each corner (S-1,) m: the room from the vertex to the nearest
+    box along the inside bisector, less the robot's radius and ``CORNER_MARGIN``, within
+    [``CORNER_CUT_MIN``, ``CORNER_CUT_MAX``] (riders walk the course before they ride it:
+    a wider path is taken on a wider arc, a tight one close to its centre line).
+
+    The inner corner of a 0.70 m path's 90 degree turn is 0.495 m from the vertex: cut
+    0.495 - 0.30 - 0.12 = 0.075 m, radius 0.18 m; a 0.80 m path's: 0.146 m, radius 0.35 m.
+    """
+    from pure_jax.world.scan import ray_box_distances
+    r = _route(course)
+    w = r.dir[1:] - r.dir[:-1]
+    w = w / jnp.maximum(_norm(w), 1e-6)[:, None]
+    room = jax.vmap(lambda v, u: jnp.min(ray_box_distances(course, v, u[None])))(r.a[1:], w)
+    room = jnp.where(jnp.isfinite(room), room, 1e3)
+    return jnp.clip(room - ROBOT_RADIUS - CORNER_MARGIN, CORNER_CUT_MIN, CORNER_CUT_MAX).astype(jnp.float32)
+
+
+def plan_room(course):
+    """The room along the route (planned once, as the rider walked the course): at
+    ``ROOM_SAMPLES`` evenly spaced route points, the distance to the nearest box less the
+    robot's radius. Returns (arc lengths, room), each (ROOM_SAMPLES,)."""
+    r = _route(course)
+    s = jnp.linspace(0.0, r.cum[-1], ROOM_SAMPLES)
+    pts = jax.vmap(lambda si: _point_at(r, si)[0])(s)
+    c = jnp.asarray(course.box_center, jnp.float32)
+    h = jnp.asarray(course.box_half, jnp.float32)
+    yaw = jnp.asarray(course.box_yaw, jnp.float32)
+    cy, sy = jnp.cos(yaw), jnp.sin(yaw)
+    rel = pts[:, None, :] - c[None]
+    lx = jnp.abs(rel[..., 0] * cy + rel[..., 1] * sy) - h[:, 0]
+    ly = jnp.abs(-rel[..., 0] * sy + rel[..., 1] * cy) - h[:, 1]
+    dist = jnp.sqrt(jnp.maximum(lx, 0.0) ** 2 + jnp.maximum(ly, 0.0) ** 2)
+    dist = jnp.where(jnp.asarray(course.box_mask, bool)[None], dist, 1e3)
+    return s.astype(jnp.float32), (jnp.min(dist, axis=1) - ROBOT_RADIUS).astype(jnp.float32)
+
+
+def _room_limits(rs, s, profile):
+    """Speed allowed now by the tight spots ahead (ROOM_SAMPLES,): the rider passes a spot
+    with ``room`` m beside the robot at ``room / ROOM_TIME`` (at most, braking for it in
+    time); spots more than a robot radius behind no longer count."""
+    v_room = jnp.maximum(rs.room, 0.0) / ROOM_TIME
+    ahead = rs.room_s - s
+    v = jnp.sqrt(v_room ** 2 + 2.0 * profile.decel * _relu_s(ahead) / profile.brake_judgement)
+    return jnp.where(ahead > -ROBOT_RADIUS, v, 10.0)
 
 
 def _reference(r: _Route, k: _Corners, s):
@@ -343,9 +396,10 @@ def init_rider(profile: RiderProfile, course) -> RiderState:
     start = jnp.asarray(course.start, jnp.float32)[:2]
     s0 = _project(r, start, jnp.float32(0.0), r.cum[-1] + 1e3)
     z2 = jnp.zeros(2, jnp.float32)
+    room_s, room = plan_room(course)
     return RiderState(progress=jnp.asarray(s0, jnp.float32), lag=jnp.zeros((N_LAG, 2), jnp.float32),
                       noise=z2, twist=jnp.float32(0.0), intent=z2, target_speed=jnp.float32(0.0),
-                      desired_lean=z2)
+                      desired_lean=z2, corner_cut=plan_corner_cuts(course), room_s=room_s, room=room)
 
 
 def act(profile: RiderProfile, rs: RiderState, obs, course, key, dt,
@@ -367,7 +421,7 @@ def act(profile: RiderProfile, rs: RiderState, obs, course, key, dt,
 
     # 1-2. progress and steering: follow the rounded route's tangent, correcting sideways
     r = _route(course)
-    corners = _corners(r)
+    corners = _corners(r, rs.corner_cut)
     s = jnp.maximum(_project(r, pos, rs.progress, PROGRESS_WINDOW), rs.progress)
     lookahead = CARROT_MIN + profile.preview * speed
     # anticipation: the rider steers from where the robot will be once the correction
@@ -400,7 +454,8 @@ def act(profile: RiderProfile, rs: RiderState, obs, course, key, dt,
     # facing: the rider drives along the robot's heading, slowing while it still points away
     align = jnp.sum(jnp.stack([jnp.cos(yaw), jnp.sin(yaw)]) * d)
     v_align = profile.preferred_speed * _relu_s((align - ALIGN_COS) / (1.0 - ALIGN_COS), 0.05)
-    limits = jnp.concatenate([jnp.stack([profile.preferred_speed, v_obs, v_align]), v_turn])
+    limits = jnp.concatenate([jnp.stack([profile.preferred_speed, v_obs, v_align]), v_turn,
+                              _room_limits(rs, s, profile)])
     v_target = _relu_s(_softmin(limits, SPEED_SOFTMIN) + MAX_BACK_OFF) - MAX_BACK_OFF
     desired_world = v_target * tangent + v_lat * normal
 
@@ -453,5 +508,6 @@ def act(profile: RiderProfile, rs: RiderState, obs, course, key, dt,
     twist = rs.twist + beta * (twist_target - rs.twist)
 
     new = RiderState(progress=s, lag=lag, noise=noise, twist=twist, intent=intent,
-                     target_speed=v_target, desired_lean=lean_d)
+                     target_speed=v_target, desired_lean=lean_d, corner_cut=rs.corner_cut,
+                     room_s=rs.room_s, room=rs.room)
     return new, RiderAction(torso_torque=tau, twist_deg=twist)
