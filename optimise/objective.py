@@ -40,13 +40,37 @@ class Weights(NamedTuple):
 #: Per-group defaults. Manual wheelchair users asked for responsiveness (half chose no
 #: shared control on the easier course): more weight on time and intrusion. Able-bodied
 #: riders preferred safety (haptic plus alarm): collisions dominate.
-#: The time weights make a 5 % slowdown cost 0.5 to 1 Ci, and a trial that never
-#: finishes cost as much as 10 to 20 touches: parameters that stop riders are not safe.
+#: The time weight prices a 5 % slowdown (against the same trial without shared control)
+#: at 0.15 to 0.35 Ci, and a trial that never finishes at 3 to 7 touches: a rider who
+#: cannot finish is not safe, but a field that trades a touch for a few percent of time
+#: is what riders accepted in the study (shared control cut Ci by more than half at
+#: equal Tc). Heavier time weights (10 to 20, session 1) made the tuner buy speed with
+#: collisions: with the node's defaults shared control is already ~10 % slower than
+#: none in simulation, so every term of the optimum pointed at a weaker field.
 GROUP_WEIGHTS = {
-    "abu": Weights(ci=1.0, time=10.0, intrusion=0.3, oscillation=0.02, effort=0.3),
-    "mwcu": Weights(ci=1.0, time=20.0, intrusion=0.8, oscillation=0.03, effort=0.6),
-    "all": Weights(ci=1.0, time=15.0, intrusion=0.5, oscillation=0.02, effort=0.5),
+    "abu": Weights(ci=1.0, time=3.0, intrusion=0.3, oscillation=0.02, effort=0.3),
+    "mwcu": Weights(ci=1.0, time=7.0, intrusion=0.8, oscillation=0.03, effort=0.6),
+    "all": Weights(ci=1.0, time=5.0, intrusion=0.5, oscillation=0.02, effort=0.5),
 }
+
+
+def parse_weights(text: str, base: Weights, source: str = "--weights") -> Weights:
+    """``"time=3,ci=2"`` over ``base``; names and values checked (InputError names the bad one)."""
+    from pure_jax.errors import InputError
+    out = base._asdict()
+    for item in filter(None, (s.strip() for s in text.split(","))):
+        name, eq, value = item.partition("=")
+        name = name.strip()
+        if not eq or name not in out:
+            raise InputError(source, name or item, f"expected NAME=VALUE with NAME one of {', '.join(out)}")
+        try:
+            v = float(value)
+        except ValueError:
+            raise InputError(source, name, f"not a number: {value.strip()!r}") from None
+        if not np.isfinite(v) or v < 0:
+            raise InputError(source, name, f"must be a finite number >= 0, got {value.strip()}")
+        out[name] = v
+    return Weights(**out)
 
 
 class Reference(NamedTuple):

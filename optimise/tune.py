@@ -46,9 +46,9 @@ class TuneConfig:
 
     steps: int = 12
     riders: int = 6                 # training riders
-    train_courses: tuple = ("training", "gen:st:1", "gen:zz:2", "gen:narrowing:3", "gen:turns:4", "gen:doorway:5")
+    train_courses: tuple = ("gen:st:1", "gen:zz:2", "gen:st:3", "gen:narrowing:3", "gen:st:5", "gen:zz:6")
     courses_per_step: int = 2       # courses per step (rotating through train_courses)
-    heldout_riders: int = 8
+    heldout_riders: int = 16
     heldout_courses: tuple = ("st_wide", "st_narrow", "zz_wide", "zz_narrow", "gen:st:101", "gen:zz:102")
     heldout_trials: int = 1
     max_seconds: float = 50.0       # training horizon; held-out trials get the evaluation horizon (60 s)
@@ -348,7 +348,7 @@ def convergence_figure(histories: dict, path: str) -> None:
 def tune_one(stem: str, group: str, profiles, heldout_profiles, args, cfg: TuneConfig, names, out_dir,
              progress=True) -> dict:
     base = P.defaults()
-    weights = objective.GROUP_WEIGHTS[group]
+    weights = objective.parse_weights(getattr(args, "weights", None) or "", objective.GROUP_WEIGHTS[group])
     problem = Problem(cfg, profiles, names, base, weights, args.seed, heldout_profiles)
     methods = ("grad", "es") if args.method == "both" else (args.method,)
     t0 = time.perf_counter()
@@ -403,6 +403,7 @@ def main(args) -> int:
             raise InputError("--params", n, f"unknown parameter (choose from {', '.join(P.LIVE_PARAMS)})")
     if len(set(names)) != len(names):
         raise InputError("--params", "", "a parameter is named twice")
+    objective.parse_weights(args.weights or "", objective.GROUP_WEIGHTS[args.group])  # refuse a bad flag early
     cfg = TuneConfig.quick() if args.quick else TuneConfig()
     if args.steps is not None:
         if args.steps < 1:

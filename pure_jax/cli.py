@@ -102,6 +102,9 @@ def _add_tune(sub):
     p.add_argument("--per-rider", action="store_true", help="with --riders-file: one parameter file per rider id")
     p.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
     p.add_argument("--resume", action="store_true", help="resume from the checkpoint in --out")
+    p.add_argument("--weights", metavar="NAME=V,...",
+                   help="objective weights over the group's defaults, e.g. time=3,ci=2 (names: ci time intrusion "
+                        "oscillation effort ci_per_penetration; optimise/objective.py)")
     p.set_defaults(handler="optimise.tune:main")
 
 

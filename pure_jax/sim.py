@@ -18,6 +18,10 @@ the contacts and collision accounting only the boxes within reach of the robot d
 period (:func:`_contact_boxes`, ``contact_boxes``); the rider perceives the whole course.
 ``cull_boxes=0, contact_boxes=0`` gives the full loop (tests/test_cull.py compares them).
 
+Rider perception (a modelling choice, ``perceive_every``): the rider looks for the box ahead
+(behaviour._box_ahead) once per scan period, 20 Hz, and holds it in between (less the
+distance travelled along the direction it looked); ``perceive_every=1`` perceives every tick.
+
 Trials that end badly are never averaged in silently: a fall (tilt beyond 30
 degrees) counts as a failure and under ``fell``; a non-finite state is a
 simulation fault, ``diverged``, and the callers leave it out of every mean.
@@ -58,6 +62,7 @@ class SimConfig:
     early_exit: bool = True        # while_loop that stops when the trial is over (not reverse-differentiable)
     cull_boxes: int = 56           # boxes the scan tests per scan period (0: every box); see _scan_boxes
     contact_boxes: int = 8         # boxes the contacts and collisions test per scan period (0: every box)
+    perceive_every: int = 10       # control ticks per rider perception of the box ahead (20 Hz; 1: every tick)
 
     @property
     def dt(self) -> float:
@@ -322,15 +327,58 @@ def _idle_collisions(cs, dt):
 _PER_BOX = ("klass", "in_contact", "closed", "clear_time", "peak_depth", "peak_speed", "push_time")
 
 
+class _Percept(NamedTuple):
+    """The rider's last perception of the box ahead (behaviour._box_ahead): held between perceptions."""
+
+    dist: Any       # () m along dir from origin (PERCEPTION_RANGE: nothing ahead)
+    origin: Any     # (2,) where it was perceived
+    dir: Any        # (2,) the unit direction it was perceived along
+
+
+def _init_percept():
+    z = jnp.zeros((), jnp.float32)
+    return _Percept(z + behaviour.PERCEPTION_RANGE, jnp.zeros(2, jnp.float32), jnp.zeros(2, jnp.float32))
+
+
+def _perceiver(course, fresh, held: _Percept, sink: list):
+    """``box_ahead`` for :func:`behaviour.act`: a fresh perception where ``fresh`` (unbatched),
+    else the held distance less the distance travelled along its direction since (clipped
+    to [0, range]; nothing ahead stays nothing ahead). The new held perception is appended
+    to ``sink`` (trace time: the caller carries it to the next tick)."""
+    rng = behaviour.PERCEPTION_RANGE
+
+    def perceive(pos, d):
+        def new():
+            dist = behaviour._box_ahead(course, pos, d)
+            return dist, _Percept(dist, pos, d)
+
+        def hold():
+            dist = jnp.clip(held.dist - jnp.sum((pos - held.origin) * held.dir), 0.0, rng)
+            return jnp.where(held.dist >= rng, rng, dist), held
+
+        dist, nxt = jax.lax.cond(fresh, new, hold)
+        sink.append(jax.tree_util.tree_map(lambda x: x.astype(jnp.float32), nxt))
+        return dist
+
+    return perceive
+
+
 def _control_tick(cfg: SimConfig, params, mode, temperature, profile, course, g, boxes, features, tes, body,
-                  carry):
-    s, sub = carry      # sub: the collision state of the period's contact boxes (None: every box)
+                  carry, i=0):
+    s, sub, held = carry[0], carry[1], (carry[2] if len(carry) > 2 else None)
+    # sub: the collision state of the period's contact boxes (None: every box); held: the
+    # rider's held perception (None: the rider perceives every tick); i: tick of the period
     backend = get_backend(cfg.backend)
     dt = cfg.dt
     key, k_rider = jax.random.split(s.key)
     obs = backend.observe(s.phys)
+    sink = []
+    perceive = None
+    if held is not None:
+        perceive = _perceiver(course, (i % cfg.perceive_every) == 0, held, sink)
     rider_state, action = behaviour.act(profile, s.rider, obs, course, k_rider, dt, max_speed=params.max_speed,
-                                        ranges=tes)
+                                        ranges=tes, box_ahead=perceive)
+    new_held = sink[0] if held is not None else None
     usr = mapping.lean_to_command(params.max_speed, params.ball_radius, tes, obs, action.twist_deg)
     ctrl, out = papf.tick_prepared(params, s.ctrl, features, usr, obs.vel_robot, mode, False, temperature)
     phys = backend.step(s.phys, _command_from_controller(out.vel_cmd, params), action.torso_torque, s.force, body)
@@ -383,7 +431,8 @@ def _control_tick(cfg: SimConfig, params, mode, temperature, profile, course, g,
     # Each part keeps the dtype it started with (modules may fix float32 for their state).
     new = jax.tree_util.tree_map(lambda n, o: n.astype(o.dtype), new, s)
     # A trial that is over stays as it ended: nothing after the end counts.
-    return _tree_where(s.done, (s._replace(key=key), sub), (new, new_sub))
+    out = _tree_where(s.done, (s._replace(key=key), sub), (new, new_sub))
+    return out if held is None else out + (new_held,)
 
 
 def _scan_period(cfg: SimConfig, params, mode, temperature, profile, course, tes, body, s: LoopState,
@@ -417,8 +466,10 @@ def _scan_period(cfg: SimConfig, params, mode, temperature, profile, course, tes
         boxes = _Boxes(course.box_center, course.box_half, g.box_c, g.box_s, course.box_mask)
     tick = functools.partial(_control_tick, cfg, params, mode, temperature, profile, course, g, boxes, features,
                              tes, body)
-    (s, sub), _ = jax.lax.scan(lambda c, _: (tick(c), None), (s, sub), None, length=cfg.scan_every,
-                                unroll=_UNROLL_TICKS)
+    carry = (s, sub) if cfg.perceive_every <= 1 else (s, sub, _init_percept())
+    carry, _ = jax.lax.scan(lambda c, i: (tick(c, i), None), carry, jnp.arange(cfg.scan_every, dtype=jnp.int32),
+                            unroll=_UNROLL_TICKS)
+    s, sub = carry[0], carry[1]
     if sub is not None:
         coll = s.coll._replace(failed=sub.failed,
                                **{f: getattr(s.coll, f).at[cidx].set(getattr(sub, f)) for f in _PER_BOX})

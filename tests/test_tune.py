@@ -114,6 +114,9 @@ def test_resume_after_interruption_gives_the_same_parameters(tmp_path, monkeypat
     (["--per-rider"], "--per-rider: needs --riders-file"),
     (["--steps", "0"], "--steps: must be at least 1"),
     (["--riders-file", "RIDERS"], "row 1, column weight_kg"),
+    (["--weights", "time=fast"], "--weights: time: not a number"),
+    (["--weights", "speed=1"], "--weights: speed: expected NAME=VALUE"),
+    (["--weights", "ci=-1"], "--weights: ci: must be a finite number >= 0"),
 ])
 def test_bad_flags_and_files_are_refused_cleanly(tmp_path, capsys, argv, words):
     riders = tmp_path / "r.csv"
@@ -125,3 +128,11 @@ def test_bad_flags_and_files_are_refused_cleanly(tmp_path, capsys, argv, words):
     err = capsys.readouterr().err.strip()
     assert words in err and len(err.splitlines()) == 1 and "Traceback" not in err
     assert not out.exists() or os.listdir(out) == []
+
+
+def test_weights_override_the_groups_defaults_by_name():
+    base = objective.GROUP_WEIGHTS["mwcu"]
+    w = objective.parse_weights("time=2.5, ci=3", base)
+    assert (w.time, w.ci) == (2.5, 3.0)
+    assert w._replace(time=base.time, ci=base.ci) == base
+    assert objective.parse_weights("", base) == base

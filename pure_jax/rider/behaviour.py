@@ -6,25 +6,34 @@ saturations) and finite always. Per control tick :func:`act`:
 1. **Progress** along the route polyline: the nearest point of the part of the route
    between the last progress ``s`` and ``s + PROGRESS_WINDOW`` (monotone by construction;
    the last segment extends past the route's end so the rider rides on over the finish).
-2. **Pursuit**: carrot at arc length ``s + 0.15 m + preview * |v|``. The offset to it is
-   taken from where the robot will be across the route after the rider's correction
-   takes effect: ``pos + t_ant (v . n) n`` with ``n`` the route normal and ``t_ant =
-   reaction_delay + 0.3 s`` (anticipation: a lead on the delayed lateral loop, as a rider
-   sees the robot drifting and corrects for it before it has drifted). Direction ``d`` =
-   that offset with its cross-track part weighted by ``steering_gain`` (1 = pure
-   pursuit), normalised. The robot is driven along ``d`` (lean in the robot frame, so
-   omnidirectionally where ``d`` and the heading differ); heading is handled in step 6.
-3. **Speed**: ``v = softmin(preferred_speed, v_align, v_turn_i..., v_obs)`` (temperature
-   0.03 m/s). ``v_align = preferred_speed * relu(cos e_d)`` with ``e_d`` the angle between
-   the robot's heading and ``d``: the rider drives forward, and waits for the robot to
-   face the way before going on (no speed at 90 degrees off).
-   Each route corner i (turn angle theta_i, at arc distance d_i ahead) allows
-   ``sqrt(v_c^2 + 2 decel (d_i - lookahead) / brake_judgement)`` (soft relu) with ``v_c =
-   sqrt(lat_accel * 0.6 m / (2 sin(theta_i / 2)))`` (the corner taken on that radius; the
-   turn starts when the carrot reaches the corner); 0.2 m past a corner its limit lifts at
-   4 (m/s)/m. The nearest box ahead (perceived at 20 Hz in the closed loop, see _box_ahead) (inside a 0.2 m half-width
-   strip along ``d``, up to 7 m) at distance D allows ``sqrt(2 decel (D - 0.4 m) /
-   brake_judgement)``. brake_judgement < 1 (braking distance under-estimated) brakes late.
+2. **Steering** along the route *rounded* at its corners (the rider's own line, planned
+   once per trial as they walked the course, :func:`plan_corner_cuts`): each corner is an
+   arc whose midpoint passes ``cut`` inside the vertex, cut = the room from the vertex to
+   the inside corner less the robot's radius and ``CORNER_MARGIN`` (0.12 m), within
+   [0.02, 0.08] m; radius ``rho = cut / (sec(theta / 2) - 1)``. The rider predicts where
+   the robot will be after their correction takes effect, ``t_ant = reaction_delay +
+   0.6 s`` ahead (position ``pos + t_ant vel``, progress ``s + t_ant |v|``), and asks
+   for the reference's tangent there plus a sideways correction toward the reference,
+   ``-0.3 softsat(steering_gain * 0.5/s * e / 0.3)`` m/s for a predicted cross-track error
+   ``e`` (a lead on the delayed lateral loop; without it the loop weaves by +-5 cm, the
+   whole margin of a 0.60 m robot in a 0.70 m path). ``d`` is the unit direction of that
+   wish; the robot is driven along it omnidirectionally (lean in the robot frame); the
+   heading is handled in step 6.
+3. **Speed**: ``v = softmin(preferred_speed, v_align, v_turn_i..., v_room_j..., v_obs)``
+   (temperature 0.03 m/s). ``v_align = preferred_speed * relu(cos e_d)`` with ``e_d`` the
+   angle between the robot's heading and ``d``: the rider drives forward, and waits for
+   the robot to face the way before going on (no speed at 90 degrees off).
+   Each corner i (rounded radius rho_i, its arc starting d_i ahead) allows
+   ``sqrt(lat_accel rho_i + 2 decel (d_i - lookahead) / brake_judgement)`` (soft relu,
+   ``lookahead = 0.15 m + preview |v|``); 0.2 m past the arc its limit lifts at
+   4 (m/s)/m. The room along the route (distance to the nearest box less the robot's
+   radius, planned at 128 route points, :func:`plan_room`) caps the speed at each tight
+   spot j at ``room_j / ROOM_TIME`` (0.09 s: 0.55 m/s with 5 cm each side), braked for in
+   time the same way. The nearest box ahead (inside a 0.2 m half-width strip along
+   ``d``, up to 7 m, perceived at 20 Hz in the closed loop, see _box_ahead; boxes beyond
+   the next turn are the wall where the path turns and are left to the corner's limit) at
+   distance D allows ``sqrt(2 decel (D - 0.4 m) / brake_judgement)``. brake_judgement < 1
+   (braking distance under-estimated) brakes late.
 4. **Reaction delay**: the desired world velocity passes through a cascade of 4 first-order
    lags of ``reaction_delay / 4`` each (an Erlang delay whose mean is reaction_delay; a few
    numbers of state instead of a sample buffer, so reverse-mode rollouts stay small).
@@ -46,7 +55,7 @@ saturations) and finite always. Per control tick :func:`act`:
    dynamics.plane): a positive torso torque pushes the lean (pitch forward, roll left)
    positive; seat moment = k lean + c lean_rate - torque.
 6. **Heading**: the rider twists to face the route ahead, decisively, before and through
-   turns: a heading carrot at ``s + lookahead + 0.5 m`` (further than the pursuit's, so the
+   turns: a heading point on the rounded route at ``s + lookahead + 0.5 m`` (beyond the lookahead, so the
    twist starts before the corner); with ``e`` the angle from the heading to it,
    ``az = softsat(yaw_gain * e - 0.6 s * yaw_rate)`` (the rate term: the rider eases the
    twist as the robot already turns, which damps the yaw loop), twist_deg = -az * (yaw
@@ -65,27 +74,39 @@ published study's findings (targets.md; docs/calibration.md has the table and th
   riders twist the robot to face the path. ``yaw_gain`` base 0.3 -> 2.5 (full twist at
   ~0.4 rad of error; profile.TRAIT_MODEL), twist lag ``reaction_delay + 0.2`` ->
   ``0.5 reaction_delay + 0.1`` s (a twist is a quick torso rotation, not a planned
-  lean), heading target = a carrot ``HEADING_LEAD`` = 0.5 m beyond the pursuit carrot
-  (was the pursuit direction ``d``: it anticipates turns), ``YAW_DAMPING`` = 0.6 s (without
+  lean), heading target = a point ``HEADING_LEAD`` = 0.5 m beyond the lookahead on the
+  rounded route (was the pursuit direction ``d``: it anticipates turns), ``YAW_DAMPING`` = 0.6 s (without
   it the faster yaw loop rings at ~3 rad/s and shakes the robot sideways), and
   ``v_align`` (``ALIGN_COS`` = 0: slow while the heading is off ``d``).
-- Lateral precision (finding 4, no-SC Ci): ``ANTICIPATION`` = 1.0 reaction_delay +
-  ``ANTICIPATION_EXTRA`` = 0.3 s of lateral lead (the delayed lateral loop otherwise
-  weaves by +-5 cm, the whole margin of a 0.60 m robot in a 0.70 m path);
-  torso ``jitter`` base 2.0 -> 0.4 Nm, capacity exponent -1.5 -> -1.0, spread 0.4 -> 0.3,
-  cap 12 -> 4 Nm (riders on PURE hold a straight line; torso noise of several Nm put
-  0.1-0.3 m/s of lateral command noise into every trial).
-- Stability (findings 1 and 2): ``torso_wn`` base 5.0 -> 3.5 rad/s, cap 10 -> 5
-  (profile.TRAIT_MODEL). Riders drawn above ~5.5 rad/s (short reaction delay, strong
-  trunk) set the lean loop through the ballbot oscillating: falls and failures in both
-  modes, and many more with shared control's counter-lean. The slower torso costs some
-  no-SC precision (no-SC Ci ~14 -> ~21 per trial).
-- Completion times (finding 4, Tc near the paper's): ``preferred_speed`` base 0.55 ->
-  0.70 m/s, ``CORNER_RADIUS_SCALE`` 0.4 -> 0.6 m (corners taken at ~0.4 m/s, not ~0.3).
+- Lateral precision (finding 4, no-SC Ci; session 2): pure pursuit of a carrot on the
+  polyline was replaced by the tangent of a rounded route plus a sideways correction
+  (step 2). Pursuit with a 0.5 m carrot cut every 90 degree corner by ~0.2 m and wove
+  after it (no-SC Ci ~21 per trial). ``LATERAL_GAIN`` 0.5 /s (1.2: weaves, Ci ~15; 0.3:
+  drifts), ``ANTICIPATION_EXTRA`` 0.3 -> 0.6 s (0 s: Ci x2; 1.0 s: overshoots and stalls),
+  corner cut from the room (``CORNER_MARGIN`` 0.12 m, at most ``CORNER_CUT_MAX`` 0.08 m:
+  wider arcs in the wide courses were taken faster and overshot to the outer wall).
+  Torso ``jitter`` base 2.0 -> 0.4 Nm, capacity exponent -1.5 -> -1.0, spread 0.4 -> 0.3,
+  cap 12 -> 4 Nm (session 1: riders on PURE hold a straight line).
+- Tight spots (findings 2 and 4; session 2): riders slow where the path leaves little room
+  (``ROOM_TIME`` 0.09 s); this is what makes the narrow S-turn the slowest course, as in
+  the paper. 0.12 s cut no-SC Ci further but made shared control on the narrow S-turn
+  30 % slower (the node slows the robot there too).
+- Stuck at corners (finding 2; session 2): a rider held up just before a corner braked for
+  the outer wall straight ahead and never went round; boxes beyond the next turn are now
+  left to the corner's own speed limit.
+- Stability (findings 1 and 2): ``torso_wn`` base 5.0 -> 3.5 rad/s, range [2, 10] -> [3, 4]
+  and ``feedback_gain`` base 0.75 -> 0.30 (profile.TRAIT_MODEL). Riders with a short
+  reaction delay and a fast torso set the lean loop through the ballbot oscillating (speed
+  overshoots to 1.4 m/s for a 0.8 m/s intent, then a crash: failures in both modes, worse
+  against shared control's counter-lean); riders with a slow torso (2-2.5 rad/s) could not
+  hold a 5 cm margin. With feedback 0.45 or 0.75 one or two riders of twenty still failed
+  most shared-control trials.
+- Completion times: ``preferred_speed`` base 0.55 -> 0.70 m/s (session 1); corners on the
+  rounded radius at ``sqrt(lat_accel rho)``.
 - Tried and rejected: ``feedback_gain`` 1.3 or ``torso_wn`` 7 rad/s (the lean loop
-  through the ballbot goes unstable), ``steering_gain`` 1.5-2 (weaves, slower), a
-  shorter ``preview`` (weaves), perceiving boxes along the heading target instead of
-  ``d`` (more collisions).
+  through the ballbot goes unstable), ``steering_gain`` 1.5-2 (weaves, slower), a heading
+  carrot 1.0 m beyond (the robot turns to the inner wall early: shared-control trials
+  stall), a tangent previewed 0.15 m further (cuts the inside corners).
 """
 from __future__ import annotations
 
@@ -122,10 +143,10 @@ TORSO_DAMPING = 0.9        # damping ratio of the torso under the rider's contro
 LEAN_ROM_FRACTION = 0.9    # desired lean soft-limited to 0.9 of half the ROM
 TWIST_LAG_DELAY = 0.5      # twist lag = 0.5 reaction_delay + 0.1 s (calibrated, was reaction_delay + 0.2)
 TWIST_LAG_EXTRA = 0.1      # s
-HEADING_LEAD = 0.5         # m: the heading carrot lies this far beyond the pursuit carrot (calibrated)
+HEADING_LEAD = 0.5         # m: the heading point lies this far beyond the lookahead (calibrated)
 YAW_DAMPING = 0.6          # s: twist eased off per rad/s of yaw rate already under way (calibrated)
 ALIGN_COS = 0.0            # speed falls to 0 as the heading error to d reaches acos(ALIGN_COS) = 90 deg
-ANTICIPATION = 1.0         # lateral anticipation time = 1.0 reaction_delay + 0.3 s (calibrated)
+ANTICIPATION = 1.0         # lateral anticipation time = 1.0 reaction_delay + 0.6 s (calibrated)
 ANTICIPATION_EXTRA = 0.6   # s (calibrated, was 0.3)
 DEFAULT_MAX_SPEED = LIVE_PARAMS["max_speed"].default
 _TINY = 1e-9
@@ -496,7 +517,7 @@ def act(profile: RiderProfile, rs: RiderState, obs, course, key, dt,
     max_m = jnp.stack([profile.moment_sagittal_Nm, profile.moment_frontal_Nm])
     tau = max_m * softsat(tau / max_m)
 
-    # 6. heading: face the route ahead (a heading carrot further along than the pursuit's)
+    # 6. heading: face the route ahead (a point beyond the lookahead)
     h = jnp.stack([jnp.cos(yaw), jnp.sin(yaw)])
     carrot_h, _ = _reference(r, corners, s + lookahead + HEADING_LEAD)
     hv = carrot_h - pos
