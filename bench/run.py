@@ -164,33 +164,52 @@ def native_mujoco(seconds: float = 2.0, batch: int = 64) -> dict:
 
 
 def gradient_ratio(batch: int = 128, seconds: float = 2.0) -> dict:
+    """Cost of the gradient of the smooth objective over 5 parameters, as a multiple of one
+    evaluation of the same objective (the same smooth, fixed-length loop at the same traced
+    temperature, the same batch and horizon; compile time apart), in forward mode (jacfwd:
+    the 5 tangents batched) and in reverse mode (grad with ``jax.checkpoint`` around each scan
+    period, ``SimConfig(remat=True)``: the backward pass keeps only the period carries).
+    Also the same gradient over one evaluation of the exact objective with early exit, the
+    loop ``pure-jax evaluate`` and the tuner's monitor run (``exact_eval_*``)."""
+    import dataclasses
     from optimise import objective, tune
     from pure_jax import params as P, sim
     names = P.DEFAULT_TUNED
     cfg = sim.SimConfig(max_seconds=seconds, early_exit=False)
+    cfg_rev = dataclasses.replace(cfg, remat=True)
+    cfg_exact = sim.SimConfig(max_seconds=seconds)
     mode, prof, courses, keys = _inputs(batch)
     z = jnp.asarray(tune.from_values(P.defaults(), names))
     base = tuple(sorted(P.defaults().items()))
     w = objective.Weights()
+    ref = objective.Reference(jnp.full(batch, 30.0), jnp.full(batch, 20.0))
 
-    def value(zz):
-        res = tune._sc_results(cfg, names, base, zz, prof, courses, keys, jnp.float32(0.5))
-        ref = objective.Reference(jnp.full(batch, 30.0), jnp.full(batch, 20.0))
+    def value(zz, c=cfg):
+        res = tune._sc_results(c, names, base, zz, prof, courses, keys, jnp.float32(0.5))
         return objective.combine(objective.smooth_terms(res, ref, w, seconds), w, 1.0 - res["diverged"])
 
-    # design.md: measure forward (jacfwd: 5 tangents batched) and reverse mode (grad through the
-    # fixed-length scan), check they agree, report the cheaper one.
+    def exact(zz):
+        res = tune._sc_results(cfg_exact, names, base, zz, prof, courses, keys, 0.0)
+        return objective.combine(objective.exact_terms(res, ref), w, 1.0 - res["diverged"])
+
+    # design.md: measure forward and reverse mode, check they agree, report the cheaper one.
+    # (Reverse mode without remat measured ~39x on this machine: every tick's residuals stored.)
     f = jax.jit(value)
+    fe = jax.jit(exact)
     fwd = jax.jit(jax.jacfwd(value))
-    rev = jax.jit(jax.grad(value))
-    _, t_f, _ = _time(f, z)
-    _, t_fwd, g_fwd = _time(fwd, z)
-    _, t_rev, g_rev = _time(rev, z)
+    rev = jax.jit(jax.grad(lambda zz: value(zz, cfg_rev)))
+    _, t_f, _ = _time(f, z, repeats=2)
+    _, t_e, _ = _time(fe, z, repeats=2)
+    _, t_fwd, g_fwd = _time(fwd, z, repeats=2)
+    _, t_rev, g_rev = _time(rev, z, repeats=2)
     agree = float(jnp.max(jnp.abs(g_fwd - g_rev)) / (jnp.max(jnp.abs(g_fwd)) + 1e-30))
-    best = "forward (jacfwd)" if t_fwd <= t_rev else "reverse (grad)"
-    return {"gradient_cost_ratio": min(t_fwd, t_rev) / t_f, "forward_cost_ratio": t_fwd / t_f,
-            "reverse_cost_ratio": t_rev / t_f, "forward_reverse_max_rel_diff": agree, "eval_s": t_f,
-            "grad_s": min(t_fwd, t_rev), "batch": batch, "params": len(names), "mode": best}
+    best = "forward (jacfwd)" if t_fwd <= t_rev else "reverse (grad, remat per scan period)"
+    t_g = min(t_fwd, t_rev)
+    return {"gradient_cost_ratio": t_g / t_f, "forward_cost_ratio": t_fwd / t_f,
+            "reverse_cost_ratio": t_rev / t_f, "reverse_mode": "jax.grad, jax.checkpoint per scan period",
+            "exact_eval_gradient_cost_ratio": t_g / t_e, "exact_eval_s": t_e,
+            "forward_reverse_max_rel_diff": agree, "eval_s": t_f,
+            "grad_s": t_g, "batch": batch, "params": len(names), "mode": best}
 
 
 def matmul_peak_flops() -> float:

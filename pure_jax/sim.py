@@ -63,6 +63,7 @@ class SimConfig:
     cull_boxes: int = 56           # boxes the scan tests per scan period (0: every box); see _scan_boxes
     contact_boxes: int = 8         # boxes the contacts and collisions test per scan period (0: every box)
     perceive_every: int = 10       # control ticks per rider perception of the box ahead (20 Hz; 1: every tick)
+    remat: bool = False            # jax.checkpoint each scan period: reverse mode stores only the period carries
 
     @property
     def dt(self) -> float:
@@ -514,6 +515,8 @@ def rollout(cfg: SimConfig, params: ControllerParams, mode, profile, course, key
         temperature = jnp.asarray(temperature, _float())
     g = _geometry(course)
     period = lambda st: _scan_period(cfg, params, mode, temperature, profile, course, tes, body, st, g)
+    if cfg.remat:   # reverse mode recomputes each period's ticks from its carry (same values, less memory)
+        period = jax.checkpoint(period)
     s0 = init_loop(cfg, params, profile, course, key)
     if record:
         def body_fn(s, _):
