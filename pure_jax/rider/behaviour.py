@@ -450,11 +450,10 @@ def act(profile: RiderProfile, rs: RiderState, obs, course, key, dt,
     # the delayed lateral loop
     t_ant = ANTICIPATION * profile.reaction_delay + ANTICIPATION_EXTRA
     s_ant = s + t_ant * speed
-    ref, tangent_ant = _reference(r, corners, s_ant)
-    cross = jnp.sum((pos + t_ant * vel - ref) * jnp.stack([-tangent_ant[1], tangent_ant[0]]))
-    v_lat = -LATERAL_MAX * softsat(profile.steering_gain * LATERAL_GAIN * cross / LATERAL_MAX)
-    tangent = tangent_ant
+    ref, tangent = _reference(r, corners, s_ant)
     normal = jnp.stack([-tangent[1], tangent[0]])
+    cross = jnp.sum((pos + t_ant * vel - ref) * normal)
+    v_lat = -LATERAL_MAX * softsat(profile.steering_gain * LATERAL_GAIN * cross / LATERAL_MAX)
     dvec = profile.preferred_speed * tangent + v_lat * normal
     d = dvec / _norm(dvec)
 
