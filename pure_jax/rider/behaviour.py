@@ -117,7 +117,7 @@ import jax.numpy as jnp
 
 from pure_jax.params import LIVE_PARAMS
 from pure_jax.rider.profile import RiderProfile, TesRanges, tes_ranges, torso_inertia, trunk_model
-from pure_jax.world.collisions import ROBOT_RADIUS
+from pure_jax.world.collisions import ROBOT_RADIUS, box_distance
 
 PROGRESS_WINDOW = 0.5      # m of route searched ahead of the last progress per tick
 CARROT_MIN = 0.15          # m, lookahead at standstill
@@ -311,16 +311,8 @@ def plan_room(course):
     r = _route(course)
     s = jnp.linspace(0.0, r.cum[-1], ROOM_SAMPLES)
     pts = jax.vmap(lambda si: _point_at(r, si)[0])(s)
-    c = jnp.asarray(course.box_center, jnp.float32)
-    h = jnp.asarray(course.box_half, jnp.float32)
-    yaw = jnp.asarray(course.box_yaw, jnp.float32)
-    cy, sy = jnp.cos(yaw), jnp.sin(yaw)
-    rel = pts[:, None, :] - c[None]
-    lx = jnp.abs(rel[..., 0] * cy + rel[..., 1] * sy) - h[:, 0]
-    ly = jnp.abs(-rel[..., 0] * sy + rel[..., 1] * cy) - h[:, 1]
-    dist = jnp.sqrt(jnp.maximum(lx, 0.0) ** 2 + jnp.maximum(ly, 0.0) ** 2)
-    dist = jnp.where(jnp.asarray(course.box_mask, bool)[None], dist, 1e3)
-    return s.astype(jnp.float32), (jnp.min(dist, axis=1) - ROBOT_RADIUS).astype(jnp.float32)
+    dist = jax.vmap(lambda p: jnp.min(box_distance(course, p)[0]))(pts)
+    return s.astype(jnp.float32), (dist - ROBOT_RADIUS).astype(jnp.float32)
 
 
 def _room_limits(rs, s, profile):

@@ -81,13 +81,15 @@ def _wall(face: np.ndarray, side: int) -> tuple[list, list]:
         if s < 1e-6:
             continue
         u = seg / s
+        # the turn into the next face segment, signed toward the wall's own side (> 0: inside)
+        turn = 0.0
         if i + 1 < n_seg:
+            u2 = _unit(face[i + 2] - face[i + 1])
+            turn = side * (u[0] * u2[1] - u[1] * u2[0])
+        if turn > math.sin(math.radians(25)):
             # inside of a turn: the next row's first box holds the corner; this row stops
             # INNER_GAP short of it, so that grazing the corner touches one box, not two
-            u2 = _unit(face[i + 2] - face[i + 1])
-            if side * (u[0] * u2[1] - u[1] * u2[0]) > math.sin(math.radians(25)):
-                s -= INNER_GAP
-                seg = u * s
+            s -= INNER_GAP
         o = side * _left(u)
         n = max(1, int(round(s / BOX_LEN)))
         ln = s / n
@@ -95,18 +97,15 @@ def _wall(face: np.ndarray, side: int) -> tuple[list, list]:
             c = a + u * (k + 0.5) * ln + o * BOX_DEPTH / 2
             boxes.append(_box(c, u, ln, BOX_DEPTH))
             normals.append(o)
-        if i + 1 < n_seg:  # corner box on the outside of a turn
-            u2 = _unit(face[i + 2] - face[i + 1])
+        # corner box on the outside of a turn: the wall turns away from its own side by more
+        # than 25 degrees (below that the wedge behind the two rows is too thin to matter)
+        if turn < -math.sin(math.radians(25)):
             o2 = side * _left(u2)
-            turn = u[0] * u2[1] - u[1] * u2[0]
-            # the wall turns away from its own side (outer corner) by more than 25 degrees:
-            # below that the wedge behind the two rows is too thin to matter
-            if side * turn < -math.sin(math.radians(25)):
-                w = _unit(o + o2)
-                e1 = np.array([w[0] * math.cos(math.pi / 4) - w[1] * math.sin(math.pi / 4),
-                               w[0] * math.sin(math.pi / 4) + w[1] * math.cos(math.pi / 4)])
-                boxes.append(_box(b + w * BOX_DEPTH / math.sqrt(2), e1, BOX_DEPTH, BOX_DEPTH))
-                normals.append(None)
+            w = _unit(o + o2)
+            e1 = np.array([w[0] * math.cos(math.pi / 4) - w[1] * math.sin(math.pi / 4),
+                           w[0] * math.sin(math.pi / 4) + w[1] * math.cos(math.pi / 4)])
+            boxes.append(_box(b + w * BOX_DEPTH / math.sqrt(2), e1, BOX_DEPTH, BOX_DEPTH))
+            normals.append(None)
     return boxes, normals
 
 
