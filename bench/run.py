@@ -79,7 +79,7 @@ def closed_loop(backend: str, batch: int, seconds: float, n_beams: int = 360) ->
     return {"rider_seconds_per_s": batch * seconds / best, "batch": batch, "beams": n_beams,
             "scan_hz": cfg.control_hz / cfg.scan_every, "control_hz": cfg.control_hz, "sim_seconds": seconds,
             "wall_s": best, "compile_s": max(first - best, 0.0), "flops_per_rider_second": flops,
-            "cull_boxes": cfg.cull_boxes, "contact_boxes": cfg.contact_boxes,
+            "cull_boxes": cfg.cull_boxes, "contact_boxes": cfg.contact_boxes, "devices": jax.local_device_count(),
             "rider_perception_hz": cfg.control_hz / max(cfg.perceive_every, 1)}
 
 
@@ -119,14 +119,14 @@ def loop_flops_per_rider_second(cfg, params, inputs) -> float:
 
     held = cfg.perceive_every > 1
 
-    def tick(pr, c, g, b, f, t, bd, m, st, sb):
-        carry = (st, sb, sim._init_percept()) if held else (st, sb)
-        return sim._control_tick(cfg, params, m, 0.0, pr, c, g, b, f, t, bd, carry, 1)   # a tick between perceptions
-    f_tick = _flops(jax.vmap(tick), prof, course, geo, boxes, feat, tes, body, mode, s0, sub)
-    if held:   # the rider's perception, once per perceive_every ticks
-        from pure_jax.rider import behaviour
-        f_tick += _flops(jax.vmap(lambda c, p: behaviour._box_ahead(c, p, jnp.array([1.0, 0.0]))), course,
-                         jnp.zeros((n, 2))) / cfg.perceive_every
+    def tick(pr, c, g, b, f, t, bd, m, st, sb, i):
+        return sim._control_tick(cfg, params, m, 0.0, pr, c, g, b, f, t, bd, (st, sb), i)
+    # a tick between the rider's looks ahead, plus a look's share (once per perceive_every ticks)
+    args = (prof, course, geo, boxes, feat, tes, body, mode, s0, sub)
+    f_tick = _flops(jax.vmap(lambda *a: tick(*a, 1)), *args)    # i static: the look is in or out
+    if held:
+        f_look = _flops(jax.vmap(lambda *a: tick(*a, 0)), *args) - f_tick
+        f_tick += max(f_look, 0.0) / cfg.perceive_every
     chunk = course._replace(box_center=course.box_center[:, :8], box_half=course.box_half[:, :8],
                             box_yaw=course.box_yaw[:, :8], box_mask=course.box_mask[:, :8])
     pose = jnp.zeros((n, 3))

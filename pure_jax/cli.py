@@ -118,13 +118,27 @@ def _add_bench(sub):
     p.set_defaults(handler="bench.run:main")
 
 
+def default_cpu_devices() -> int:
+    """One JAX CPU device per core this process may run on (at most 16). On 2 cores two
+    devices ran the closed loop 1.46x faster than one (``pure-jax bench``, sharding): one
+    device's fused loops are split over the cores by XLA, which scales poorly at this
+    loop's small per-tick work. (The flag only shapes the CPU platform; a GPU stays the
+    default device where there is one.)"""
+    try:
+        cores = len(os.sched_getaffinity(0))
+    except (AttributeError, OSError):
+        cores = os.cpu_count() or 1
+    return max(1, min(cores, 16))
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="pure-jax", description="Simulate and tune PURE's shared controller.")
     from pure_jax import __version__
     parser.add_argument("--version", action="version", version=f"pure-jax {__version__}")
     scale = parser.add_argument_group("scale-out (any command)")
     scale.add_argument("--cpu-devices", type=int, metavar="N",
-                       help="split the CPU into N JAX devices (the batch is sharded over all local devices)")
+                       help="split the CPU into N JAX devices, the batch sharded over them (default: one per "
+                            "core, at most 16: measured 1.46x on 2 cores, see README; 1: one device)")
     scale.add_argument("--coordinator", metavar="HOST:PORT", help="jax.distributed coordinator address (multi-host runs)")
     scale.add_argument("--num-processes", type=int, default=1, help="number of processes in a multi-host run")
     scale.add_argument("--process-id", type=int, default=0, help="this process's id in a multi-host run")
@@ -140,6 +154,8 @@ def main(argv: list[str] | None = None) -> int:
     os.environ.setdefault("TF_CPP_MIN_LOG_LEVEL", "2")
     from pure_jax.errors import InputError
 
+    if args.cpu_devices is None and "xla_force_host_platform_device_count" not in os.environ.get("XLA_FLAGS", ""):
+        args.cpu_devices = default_cpu_devices()
     if args.cpu_devices is not None:
         if args.cpu_devices < 1:
             print("pure-jax: error: --cpu-devices: must be at least 1", file=sys.stderr)

@@ -18,9 +18,9 @@ the contacts and collision accounting only the boxes within reach of the robot d
 period (:func:`_contact_boxes`, ``contact_boxes``); the rider perceives the whole course.
 ``cull_boxes=0, contact_boxes=0`` gives the full loop (tests/test_cull.py compares them).
 
-Rider perception (a modelling choice, ``perceive_every``): the rider looks for the box ahead
-(behaviour._box_ahead) once per scan period, 20 Hz, and holds it in between (less the
-distance travelled along the direction it looked); ``perceive_every=1`` perceives every tick.
+Rider perception (a modelling choice, ``perceive_every``): the rider looks ahead (the box
+ahead and the route's speed limits, behaviour._look) once per scan period, 20 Hz, and holds
+what they saw in between (behaviour.act ``fresh``); ``perceive_every=1`` looks every tick.
 
 Trials that end badly are never averaged in silently: a fall (tilt beyond 30
 degrees) counts as a failure and under ``fell``; a non-finite state is a
@@ -328,58 +328,18 @@ def _idle_collisions(cs, dt):
 _PER_BOX = ("klass", "in_contact", "closed", "clear_time", "peak_depth", "peak_speed", "push_time")
 
 
-class _Percept(NamedTuple):
-    """The rider's last perception of the box ahead (behaviour._box_ahead): held between perceptions."""
-
-    dist: Any       # () m along dir from origin (PERCEPTION_RANGE: nothing ahead)
-    origin: Any     # (2,) where it was perceived
-    dir: Any        # (2,) the unit direction it was perceived along
-
-
-def _init_percept():
-    z = jnp.zeros((), jnp.float32)
-    return _Percept(z + behaviour.PERCEPTION_RANGE, jnp.zeros(2, jnp.float32), jnp.zeros(2, jnp.float32))
-
-
-def _perceiver(course, fresh, held: _Percept, sink: list):
-    """``box_ahead`` for :func:`behaviour.act`: a fresh perception where ``fresh`` (unbatched),
-    else the held distance less the distance travelled along its direction since (clipped
-    to [0, range]; nothing ahead stays nothing ahead). The new held perception is appended
-    to ``sink`` (trace time: the caller carries it to the next tick)."""
-    rng = behaviour.PERCEPTION_RANGE
-
-    def perceive(pos, d):
-        def new():
-            dist = behaviour._box_ahead(course, pos, d)
-            return dist, _Percept(dist, pos, d)
-
-        def hold():
-            dist = jnp.clip(held.dist - jnp.sum((pos - held.origin) * held.dir), 0.0, rng)
-            return jnp.where(held.dist >= rng, rng, dist), held
-
-        dist, nxt = jax.lax.cond(fresh, new, hold)
-        sink.append(jax.tree_util.tree_map(lambda x: x.astype(jnp.float32), nxt))
-        return dist
-
-    return perceive
-
-
 def _control_tick(cfg: SimConfig, params, mode, temperature, profile, course, g, boxes, features, tes, body,
                   carry, i=0):
-    s, sub, held = carry[0], carry[1], (carry[2] if len(carry) > 2 else None)
-    # sub: the collision state of the period's contact boxes (None: every box); held: the
-    # rider's held perception (None: the rider perceives every tick); i: tick of the period
+    s, sub = carry
+    # sub: the collision state of the period's contact boxes (None: every box); i: tick of
+    # the period (not batched: the rider looks ahead on ticks i = 0, perceive_every, ...)
     backend = get_backend(cfg.backend)
     dt = cfg.dt
     key, k_rider = jax.random.split(s.key)
     obs = backend.observe(s.phys)
-    sink = []
-    perceive = None
-    if held is not None:
-        perceive = _perceiver(course, (i % cfg.perceive_every) == 0, held, sink)
+    fresh = None if cfg.perceive_every <= 1 else (i % cfg.perceive_every) == 0
     rider_state, action = behaviour.act(profile, s.rider, obs, course, k_rider, dt, max_speed=params.max_speed,
-                                        ranges=tes, box_ahead=perceive)
-    new_held = sink[0] if held is not None else None
+                                        ranges=tes, fresh=fresh)
     usr = mapping.lean_to_command(params.max_speed, params.ball_radius, tes, obs, action.twist_deg)
     ctrl, out = papf.tick_prepared(params, s.ctrl, features, usr, obs.vel_robot, mode, False, temperature)
     phys = backend.step(s.phys, _command_from_controller(out.vel_cmd, params), action.torso_torque, s.force, body)
@@ -388,7 +348,7 @@ def _control_tick(cfg: SimConfig, params, mode, temperature, profile, course, g,
     # and the next tick's contact force (the contact at a state depends on that state alone).
     sd, n = collisions.box_distance_trig(boxes.center, boxes.half, boxes.c, boxes.s, boxes.mask, new_obs.pos)
     depth, n, v_in, fn = collisions.contact_terms_from(sd, n, boxes.mask, new_obs.vel)
-    force = jnp.sum(fn[:, None] * n, axis=0)
+    force = jnp.stack([jnp.sum(fn * n[:, 0]), jnp.sum(fn * n[:, 1])])
     if sub is None:
         coll = collisions.update_from_terms(s.coll, depth, v_in, fn, dt)
         new_sub, failed_now = None, coll.failed
@@ -432,8 +392,7 @@ def _control_tick(cfg: SimConfig, params, mode, temperature, profile, course, g,
     # Each part keeps the dtype it started with (modules may fix float32 for their state).
     new = jax.tree_util.tree_map(lambda n, o: n.astype(o.dtype), new, s)
     # A trial that is over stays as it ended: nothing after the end counts.
-    out = _tree_where(s.done, (s._replace(key=key), sub), (new, new_sub))
-    return out if held is None else out + (new_held,)
+    return _tree_where(s.done, (s._replace(key=key), sub), (new, new_sub))
 
 
 def _scan_period(cfg: SimConfig, params, mode, temperature, profile, course, tes, body, s: LoopState,
@@ -467,10 +426,8 @@ def _scan_period(cfg: SimConfig, params, mode, temperature, profile, course, tes
         boxes = _Boxes(course.box_center, course.box_half, g.box_c, g.box_s, course.box_mask)
     tick = functools.partial(_control_tick, cfg, params, mode, temperature, profile, course, g, boxes, features,
                              tes, body)
-    carry = (s, sub) if cfg.perceive_every <= 1 else (s, sub, _init_percept())
-    carry, _ = jax.lax.scan(lambda c, i: (tick(c, i), None), carry, jnp.arange(cfg.scan_every, dtype=jnp.int32),
-                            unroll=_UNROLL_TICKS)
-    s, sub = carry[0], carry[1]
+    (s, sub), _ = jax.lax.scan(lambda c, i: (tick(c, i), None), (s, sub),
+                               jnp.arange(cfg.scan_every, dtype=jnp.int32), unroll=_UNROLL_TICKS)
     if sub is not None:
         coll = s.coll._replace(failed=sub.failed,
                                **{f: getattr(s.coll, f).at[cidx].set(getattr(sub, f)) for f in _PER_BOX})

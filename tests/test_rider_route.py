@@ -51,7 +51,7 @@ def test_room_along_the_route(st_narrow):
     straight = (s > 0.5) & (s < 2.5)
     np.testing.assert_allclose(room[straight], 0.05, atol=1e-3)
     # a rider would pass it at room / ROOM_TIME at most
-    rs = B.RiderState(*([None] * 7), corner_cut=None, room_s=jnp.asarray(s), room=jnp.asarray(room))
+    rs = B.RiderState(*([None] * len(B.RiderState._fields)))._replace(room_s=jnp.asarray(s), room=jnp.asarray(room))
 
     class Prof:
         decel, brake_judgement = 0.4, 1.0

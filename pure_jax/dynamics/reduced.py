@@ -16,9 +16,13 @@
   robot), the rider's torso torque between seat and torso (its reaction goes into the body:
   passive compliance), the trunk's visco-elasticity, an external horizontal force at the
   base's COM (world frame in, rotated into the robot frame).
-* Integration: classical RK4 over the control period dt = 1/200 s, ``SUBSTEPS`` = 1
-  (measured: the 0.5 m/s step response differs from 16 substeps by ~2e-6 m/s; the fastest
-  closed-loop pole is ~ -35 rad/s, h * lambda ~ 0.18, well inside RK4's stability region).
+* Integration: the explicit midpoint rule (RK2, ``INTEGRATOR``) over the control period
+  dt = 1/200 s, ``SUBSTEPS`` = 1. Measured on a 0.5 m/s step at 0.3 rad/s yaw rate over
+  3 s, 1024 riders: the ground speed differs from RK4 with 16 substeps by at most
+  1.5e-4 m/s (RK4 with 1 substep: 6e-6 m/s), at 0.37x RK4's cost per step (0.59 vs 1.60 ms
+  at batch 1024 on the 2-core CPU); the fastest closed-loop pole is ~ -35 rad/s,
+  h * lambda ~ 0.18, well inside the stability region. ``make_step(integrator="rk4")``
+  keeps classical RK4.
 * Smooth everywhere except the fall latch: saturation is tanh-like (lqr.smooth_clip).
 """
 from __future__ import annotations
@@ -34,6 +38,7 @@ from pure_jax.dynamics.api import Backend, Command, Observation, latch, rot2
 
 DT = lqr.CONTROL_DT
 SUBSTEPS = 1
+INTEGRATOR = "midpoint"
 
 
 class ReducedState(NamedTuple):
@@ -97,13 +102,23 @@ def _rk4(f, y, h):
     return jax.tree_util.tree_map(lambda u, a, b, c, d: u + h / 6 * (a + 2 * b + 2 * c + d), y, k1, k2, k3, k4)
 
 
+def _midpoint(f, y, h):
+    """The explicit midpoint rule (RK2): two derivative evaluations instead of RK4's four."""
+    add = lambda a, b, s: jax.tree_util.tree_map(lambda u, v: u + s * v, a, b)
+    return add(y, f(add(y, f(y), h / 2)), h)
+
+
+INTEGRATORS = {"rk4": _rk4, "midpoint": _midpoint}
+
+
 def measure(state: ReducedState, r):
     """What the controller reads: tilt, tilt rate, robot-frame velocity, yaw rate."""
     return state.q[:, 1], state.qd[:, 1], r * state.qd[:, 0], state.yaw_rate
 
 
-def make_step(gains: lqr.Gains = None, substeps: int = SUBSTEPS):
+def make_step(gains: lqr.Gains = None, substeps: int = SUBSTEPS, integrator: str = INTEGRATOR):
     gains = lqr.GAINS if gains is None else gains
+    integrate = INTEGRATORS[integrator]
 
     def step(state: ReducedState, cmd: Command, torso_torque, ext_force, rider) -> ReducedState:
         rp, pps = _planes(rider)
@@ -116,7 +131,7 @@ def make_step(gains: lqr.Gains = None, substeps: int = SUBSTEPS):
         f = lambda y: _deriv(pps, iz, y, tau, tau_rider, force_robot)
         y = (state.q, state.qd, state.yaw, state.yaw_rate, state.pos)
         h = DT / substeps
-        y = jax.lax.fori_loop(0, substeps, lambda i, yy: _rk4(f, yy, h), y)
+        y = jax.lax.fori_loop(0, substeps, lambda i, yy: integrate(f, yy, h), y)
         q, qd, yaw, yawr, pos = y
         seat = pps.k_trunk * q[:, 2] + pps.c_trunk * qd[:, 2] - tau_rider
         new = state._replace(pos=pos, yaw=yaw, yaw_rate=yawr, q=q, qd=qd, ctrl=ctrl, seat_moment=seat)

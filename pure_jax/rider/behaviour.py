@@ -30,10 +30,13 @@ saturations) and finite always. Per control tick :func:`act`:
    radius, planned at 128 route points, :func:`plan_room`) caps the speed at each tight
    spot j at ``room_j / ROOM_TIME`` (0.09 s: 0.55 m/s with 5 cm each side), braked for in
    time the same way. The nearest box ahead (inside a 0.2 m half-width strip along
-   ``d``, up to 7 m, perceived at 20 Hz in the closed loop, see _box_ahead; boxes beyond
+   ``d``, up to 7 m; boxes beyond
    the next turn are the wall where the path turns and are left to the corner's limit) at
    distance D allows ``sqrt(2 decel (D - 0.4 m) / brake_judgement)``. brake_judgement < 1
-   (braking distance under-estimated) brakes late.
+   (braking distance under-estimated) brakes late. The rider looks ahead (the box ahead,
+   the corners' and tight spots' limits: :func:`_look`) at 20 Hz in the closed loop and
+   holds what they saw in between (``act``'s ``fresh``; the soft minimum is associative,
+   so the route's limits fold into one number between looks).
 4. **Reaction delay**: the desired world velocity passes through a cascade of 4 first-order
    lags of ``reaction_delay / 4`` each (an Erlang delay whose mean is reaction_delay; a few
    numbers of state instead of a sample buffer, so reverse-mode rollouts stay small).
@@ -163,6 +166,12 @@ class RiderState(NamedTuple):
     corner_cut: Any     # (S-1,) m each corner is cut by (planned once, from the room there)
     room_s: Any         # (ROOM_SAMPLES,) m arc length of the route points the room is known at
     room: Any           # (ROOM_SAMPLES,) m room beside the robot there (clearance less the radius)
+    route: Any          # _Route: the route polyline (planned once)
+    corners: Any        # _Corners: its rounded corners (planned once, from corner_cut)
+    route_limit: Any    # () m/s: soft minimum of the corner and room limits at the last look ahead
+    seen_dist: Any      # () m: the box ahead at the last look (PERCEPTION_RANGE: nothing ahead)
+    seen_origin: Any    # (2,) where the robot was then
+    seen_dir: Any       # (2,) the unit direction looked along
 
 
 class RiderAction(NamedTuple):
@@ -363,11 +372,7 @@ def _box_ahead(course, pos, d):
     strip's half-width (the bounding box of box + strip cross-section); 0 when inside.
 
     Perception rate (a modelling choice): a rider perceives at tens of Hz, not at the
-    node's 200 Hz. The closed loop (pure_jax.sim) calls this once per scan period (20 Hz),
-    on the first tick, along that tick's ``d``, and for the period's other ticks passes
-    ``act`` (``box_ahead=``) the held distance minus the distance travelled along that
-    ``d`` since (clipped to [0, 7 m]; 7 m, nothing ahead, stays 7 m). Without
-    ``box_ahead``, ``act`` perceives every tick.
+    node's 200 Hz; see :func:`act` (``fresh``) for what is held between looks.
     """
     w = PERCEPTION_HALF_WIDTH
     c = jnp.asarray(course.box_center, jnp.float32)
@@ -410,19 +415,36 @@ def init_rider(profile: RiderProfile, course) -> RiderState:
     s0 = _project(r, start, jnp.float32(0.0), r.cum[-1] + 1e3)
     z2 = jnp.zeros(2, jnp.float32)
     room_s, room = plan_room(course)
+    cut = plan_corner_cuts(course)
     return RiderState(progress=jnp.asarray(s0, jnp.float32), lag=jnp.zeros((N_LAG, 2), jnp.float32),
                       noise=z2, twist=jnp.float32(0.0), intent=z2, target_speed=jnp.float32(0.0),
-                      desired_lean=z2, corner_cut=plan_corner_cuts(course), room_s=room_s, room=room)
+                      desired_lean=z2, corner_cut=cut, room_s=room_s, room=room, route=r,
+                      corners=_corners(r, cut), route_limit=jnp.float32(PERCEPTION_RANGE),
+                      seen_dist=jnp.float32(PERCEPTION_RANGE), seen_origin=z2, seen_dir=z2)
+
+
+def _look(profile, rs: RiderState, course, pos, d, s, lookahead):
+    """What the rider takes in when they look: the box ahead along ``d`` (:func:`_box_ahead`)
+    and the soft minimum of the speed limits of the route ahead (each corner's and each
+    tight spot's, at progress ``s``). Returns (route_limit, seen_dist)."""
+    v_turn = _corner_limits(rs.route, rs.corners, s, lookahead, profile)
+    limit = _softmin(jnp.concatenate([v_turn, _room_limits(rs, s, profile)]), SPEED_SOFTMIN)
+    return limit, _box_ahead(course, pos, d)
 
 
 def act(profile: RiderProfile, rs: RiderState, obs, course, key, dt,
-        max_speed=DEFAULT_MAX_SPEED, ranges: TesRanges | None = None, box_ahead=None):
+        max_speed=DEFAULT_MAX_SPEED, ranges: TesRanges | None = None, fresh=None):
     """One control tick of the rider: (new RiderState, RiderAction).
 
     ``max_speed`` (m/s) is the node's max_speed the rider learned the lean scale under
     (default the node's 1.0); ``ranges`` the TES ranges in use (default tes_ranges(profile)).
-    ``box_ahead``: optional ``(pos, d) -> distance`` replacing :func:`_box_ahead` (the closed
-    loop passes the rider's 20 Hz perception, see there).
+    ``fresh``: None, the rider looks ahead every tick; else a bool (traced or not; in a
+    vmap it must not be batched, so the look is skipped, not computed and discarded):
+    where True the rider looks (:func:`_look`), elsewhere they hold what they saw (the
+    route's speed limit as it was; the box ahead less the distance travelled along the
+    direction they looked since, clipped to [0, 7 m]; nothing ahead stays nothing ahead).
+    A rider perceives at tens of Hz, not at the node's 200 Hz: the closed loop looks once
+    per scan period (20 Hz, pure_jax.sim ``perceive_every``).
     """
     if ranges is None:
         ranges = tes_ranges(profile)
@@ -433,8 +455,7 @@ def act(profile: RiderProfile, rs: RiderState, obs, course, key, dt,
     speed = _norm(vel)
 
     # 1-2. progress and steering: follow the rounded route's tangent, correcting sideways
-    r = _route(course)
-    corners = _corners(r, rs.corner_cut)
+    r, corners = rs.route, rs.corners
     s = jnp.maximum(_project(r, pos, rs.progress, PROGRESS_WINDOW), rs.progress)
     lookahead = CARROT_MIN + profile.preview * speed
     # anticipation: the rider steers from where the robot will be once the correction
@@ -450,8 +471,19 @@ def act(profile: RiderProfile, rs: RiderState, obs, course, key, dt,
     d = dvec / _norm(dvec)
 
     # 3. speed
-    v_turn = _corner_limits(r, corners, s, lookahead, profile)
-    gap = (_box_ahead(course, pos, d) if box_ahead is None else box_ahead(pos, d)) - STOP_MARGIN
+    def look():
+        return tuple(jnp.asarray(x, jnp.float32) for x in _look(profile, rs, course, pos, d, s, lookahead) + (pos, d))
+
+    def hold():
+        gone = jnp.clip(rs.seen_dist - jnp.sum((pos - rs.seen_origin) * rs.seen_dir), 0.0, PERCEPTION_RANGE)
+        seen = jnp.where(rs.seen_dist >= PERCEPTION_RANGE, PERCEPTION_RANGE, gone)
+        return tuple(jnp.asarray(x, jnp.float32) for x in (rs.route_limit, seen, rs.seen_origin, rs.seen_dir))
+
+    if fresh is None or isinstance(fresh, bool):   # known now: no cond traced
+        route_limit, seen, seen_origin, seen_dir = look() if fresh in (None, True) else hold()
+    else:
+        route_limit, seen, seen_origin, seen_dir = jax.lax.cond(fresh, look, hold)
+    gap = seen - STOP_MARGIN
     # boxes beyond the next turn are the wall where the path turns, not something in the
     # way: the corner's own speed limit handles them (else a rider held up at a corner
     # brakes for the outer wall and never goes round)
@@ -466,8 +498,8 @@ def act(profile: RiderProfile, rs: RiderState, obs, course, key, dt,
     # facing: the rider drives along the robot's heading, slowing while it still points away
     align = jnp.sum(jnp.stack([jnp.cos(yaw), jnp.sin(yaw)]) * d)
     v_align = profile.preferred_speed * _relu_s((align - ALIGN_COS) / (1.0 - ALIGN_COS), 0.05)
-    limits = jnp.concatenate([jnp.stack([profile.preferred_speed, v_obs, v_align]), v_turn,
-                              _room_limits(rs, s, profile)])
+    # the soft minimum of all limits (logsumexp is associative: the route's share is folded in)
+    limits = jnp.stack([profile.preferred_speed, v_obs, v_align, route_limit])
     v_target = _relu_s(_softmin(limits, SPEED_SOFTMIN) + MAX_BACK_OFF) - MAX_BACK_OFF
     desired_world = v_target * tangent + v_lat * normal
 
@@ -521,5 +553,6 @@ def act(profile: RiderProfile, rs: RiderState, obs, course, key, dt,
 
     new = RiderState(progress=s, lag=lag, noise=noise, twist=twist, intent=intent,
                      target_speed=v_target, desired_lean=lean_d, corner_cut=rs.corner_cut,
-                     room_s=rs.room_s, room=rs.room)
+                     room_s=rs.room_s, room=rs.room, route=rs.route, corners=rs.corners,
+                     route_limit=route_limit, seen_dist=seen, seen_origin=seen_origin, seen_dir=seen_dir)
     return new, RiderAction(torso_torque=tau, twist_deg=twist)
