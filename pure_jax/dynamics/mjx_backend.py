@@ -80,10 +80,13 @@ def mjx_model(iterations: int | None = None):
     key = (bool(jax.config.jax_enable_x64), iterations)
     if key not in _CACHE:
         mjx = import_mjx()
-        m = mjx.put_model(MJ_MODEL)
-        if iterations is not None:
-            m = m.replace(opt=m.opt.replace(iterations=int(iterations)))
-        _CACHE[key] = (m, mjx.make_data(m))
+        # concrete arrays even when first asked for inside a trace (jit, shard_map): the
+        # cache outlives the trace, so it must not hold its tracers
+        with jax.ensure_compile_time_eval():
+            m = mjx.put_model(MJ_MODEL)
+            if iterations is not None:
+                m = m.replace(opt=m.opt.replace(iterations=int(iterations)))
+            _CACHE[key] = (m, mjx.make_data(m))
     return _CACHE[key]
 
 

@@ -33,10 +33,8 @@ saturations) and finite always. Per control tick :func:`act`:
    ``d``, up to 7 m; boxes beyond
    the next turn are the wall where the path turns and are left to the corner's limit) at
    distance D allows ``sqrt(2 decel (D - 0.4 m) / brake_judgement)``. brake_judgement < 1
-   (braking distance under-estimated) brakes late. The rider looks ahead (the box ahead,
-   the corners' and tight spots' limits: :func:`_look`) at 20 Hz in the closed loop and
-   holds what they saw in between (``act``'s ``fresh``; the soft minimum is associative,
-   so the route's limits fold into one number between looks).
+   (braking distance under-estimated) brakes late. The rider looks for the box ahead at
+   20 Hz in the closed loop and holds what they saw in between (``act``'s ``fresh``).
 4. **Reaction delay**: the desired world velocity passes through a cascade of 4 first-order
    lags of ``reaction_delay / 4`` each (an Erlang delay whose mean is reaction_delay; a few
    numbers of state instead of a sample buffer, so reverse-mode rollouts stay small).
@@ -168,7 +166,6 @@ class RiderState(NamedTuple):
     room: Any           # (ROOM_SAMPLES,) m room beside the robot there (clearance less the radius)
     route: Any          # _Route: the route polyline (planned once)
     corners: Any        # _Corners: its rounded corners (planned once, from corner_cut)
-    route_limit: Any    # () m/s: soft minimum of the corner and room limits at the last look ahead
     seen_dist: Any      # () m: the box ahead at the last look (PERCEPTION_RANGE: nothing ahead)
     seen_origin: Any    # (2,) where the robot was then
     seen_dir: Any       # (2,) the unit direction looked along
@@ -419,17 +416,8 @@ def init_rider(profile: RiderProfile, course) -> RiderState:
     return RiderState(progress=jnp.asarray(s0, jnp.float32), lag=jnp.zeros((N_LAG, 2), jnp.float32),
                       noise=z2, twist=jnp.float32(0.0), intent=z2, target_speed=jnp.float32(0.0),
                       desired_lean=z2, corner_cut=cut, room_s=room_s, room=room, route=r,
-                      corners=_corners(r, cut), route_limit=jnp.float32(PERCEPTION_RANGE),
+                      corners=_corners(r, cut),
                       seen_dist=jnp.float32(PERCEPTION_RANGE), seen_origin=z2, seen_dir=z2)
-
-
-def _look(profile, rs: RiderState, course, pos, d, s, lookahead):
-    """What the rider takes in when they look: the box ahead along ``d`` (:func:`_box_ahead`)
-    and the soft minimum of the speed limits of the route ahead (each corner's and each
-    tight spot's, at progress ``s``). Returns (route_limit, seen_dist)."""
-    v_turn = _corner_limits(rs.route, rs.corners, s, lookahead, profile)
-    limit = _softmin(jnp.concatenate([v_turn, _room_limits(rs, s, profile)]), SPEED_SOFTMIN)
-    return limit, _box_ahead(course, pos, d)
 
 
 def act(profile: RiderProfile, rs: RiderState, obs, course, key, dt,
@@ -438,11 +426,11 @@ def act(profile: RiderProfile, rs: RiderState, obs, course, key, dt,
 
     ``max_speed`` (m/s) is the node's max_speed the rider learned the lean scale under
     (default the node's 1.0); ``ranges`` the TES ranges in use (default tes_ranges(profile)).
-    ``fresh``: None, the rider looks ahead every tick; else a bool (traced or not; in a
-    vmap it must not be batched, so the look is skipped, not computed and discarded):
-    where True the rider looks (:func:`_look`), elsewhere they hold what they saw (the
-    route's speed limit as it was; the box ahead less the distance travelled along the
-    direction they looked since, clipped to [0, 7 m]; nothing ahead stays nothing ahead).
+    ``fresh``: None, the rider looks for the box ahead every tick; else a bool (traced or
+    not; in a vmap it must not be batched, so the look is skipped, not computed and
+    discarded): where True the rider looks (:func:`_box_ahead`), elsewhere they hold what
+    they saw, less the distance travelled along the direction they looked since (clipped
+    to [0, 7 m]; nothing ahead stays nothing ahead).
     A rider perceives at tens of Hz, not at the node's 200 Hz: the closed loop looks once
     per scan period (20 Hz, pure_jax.sim ``perceive_every``).
     """
@@ -471,18 +459,20 @@ def act(profile: RiderProfile, rs: RiderState, obs, course, key, dt,
     d = dvec / _norm(dvec)
 
     # 3. speed
+    v_turn = _corner_limits(r, corners, s, lookahead, profile)
+
     def look():
-        return tuple(jnp.asarray(x, jnp.float32) for x in _look(profile, rs, course, pos, d, s, lookahead) + (pos, d))
+        return tuple(jnp.asarray(x, jnp.float32) for x in (_box_ahead(course, pos, d), pos, d))
 
     def hold():
         gone = jnp.clip(rs.seen_dist - jnp.sum((pos - rs.seen_origin) * rs.seen_dir), 0.0, PERCEPTION_RANGE)
         seen = jnp.where(rs.seen_dist >= PERCEPTION_RANGE, PERCEPTION_RANGE, gone)
-        return tuple(jnp.asarray(x, jnp.float32) for x in (rs.route_limit, seen, rs.seen_origin, rs.seen_dir))
+        return tuple(jnp.asarray(x, jnp.float32) for x in (seen, rs.seen_origin, rs.seen_dir))
 
     if fresh is None or isinstance(fresh, bool):   # known now: no cond traced
-        route_limit, seen, seen_origin, seen_dir = look() if fresh in (None, True) else hold()
+        seen, seen_origin, seen_dir = look() if fresh in (None, True) else hold()
     else:
-        route_limit, seen, seen_origin, seen_dir = jax.lax.cond(fresh, look, hold)
+        seen, seen_origin, seen_dir = jax.lax.cond(fresh, look, hold)
     gap = seen - STOP_MARGIN
     # boxes beyond the next turn are the wall where the path turns, not something in the
     # way: the corner's own speed limit handles them (else a rider held up at a corner
@@ -498,8 +488,8 @@ def act(profile: RiderProfile, rs: RiderState, obs, course, key, dt,
     # facing: the rider drives along the robot's heading, slowing while it still points away
     align = jnp.sum(jnp.stack([jnp.cos(yaw), jnp.sin(yaw)]) * d)
     v_align = profile.preferred_speed * _relu_s((align - ALIGN_COS) / (1.0 - ALIGN_COS), 0.05)
-    # the soft minimum of all limits (logsumexp is associative: the route's share is folded in)
-    limits = jnp.stack([profile.preferred_speed, v_obs, v_align, route_limit])
+    limits = jnp.concatenate([jnp.stack([profile.preferred_speed, v_obs, v_align]), v_turn,
+                              _room_limits(rs, s, profile)])
     v_target = _relu_s(_softmin(limits, SPEED_SOFTMIN) + MAX_BACK_OFF) - MAX_BACK_OFF
     desired_world = v_target * tangent + v_lat * normal
 
@@ -554,5 +544,5 @@ def act(profile: RiderProfile, rs: RiderState, obs, course, key, dt,
     new = RiderState(progress=s, lag=lag, noise=noise, twist=twist, intent=intent,
                      target_speed=v_target, desired_lean=lean_d, corner_cut=rs.corner_cut,
                      room_s=rs.room_s, room=rs.room, route=rs.route, corners=rs.corners,
-                     route_limit=route_limit, seen_dist=seen, seen_origin=seen_origin, seen_dir=seen_dir)
+                     seen_dist=seen, seen_origin=seen_origin, seen_dir=seen_dir)
     return new, RiderAction(torso_torque=tau, twist_deg=twist)
