@@ -18,9 +18,9 @@ the contacts and collision accounting only the boxes within reach of the robot d
 period (:func:`_contact_boxes`, ``contact_boxes``); the rider perceives the whole course.
 ``cull_boxes=0, contact_boxes=0`` gives the full loop (tests/test_cull.py compares them).
 
-Rider perception (a modelling choice, ``perceive_every``): the rider looks ahead (the box
-ahead and the route's speed limits, behaviour._look) once per scan period, 20 Hz, and holds
-what they saw in between (behaviour.act ``fresh``); ``perceive_every=1`` looks every tick.
+Rider perception (a modelling choice, ``perceive_every``): the rider looks for the box ahead
+(behaviour._box_ahead) once per scan period, 20 Hz, and holds what they saw in between, less
+the distance travelled (behaviour.act ``fresh``); ``perceive_every=1`` looks every tick.
 
 Trials that end badly are never averaged in silently: a fall (tilt beyond 30
 degrees) counts as a failure and under ``fell``; a non-finite state is a
