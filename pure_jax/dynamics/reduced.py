@@ -93,19 +93,22 @@ def _deriv(pps, iz, y, tau, tau_rider, force_robot):
     return (qd, qdd, yaw_rate, yaw_acc, vel_world)
 
 
+def _add(a, b, s):
+    """a + s * b over matching pytrees (the states of the integrators below)."""
+    return jax.tree_util.tree_map(lambda u, v: u + s * v, a, b)
+
+
 def _rk4(f, y, h):
-    add = lambda a, b, s: jax.tree_util.tree_map(lambda u, v: u + s * v, a, b)
     k1 = f(y)
-    k2 = f(add(y, k1, h / 2))
-    k3 = f(add(y, k2, h / 2))
-    k4 = f(add(y, k3, h))
+    k2 = f(_add(y, k1, h / 2))
+    k3 = f(_add(y, k2, h / 2))
+    k4 = f(_add(y, k3, h))
     return jax.tree_util.tree_map(lambda u, a, b, c, d: u + h / 6 * (a + 2 * b + 2 * c + d), y, k1, k2, k3, k4)
 
 
 def _midpoint(f, y, h):
     """The explicit midpoint rule (RK2): two derivative evaluations instead of RK4's four."""
-    add = lambda a, b, s: jax.tree_util.tree_map(lambda u, v: u + s * v, a, b)
-    return add(y, f(add(y, f(y), h / 2)), h)
+    return _add(y, f(_add(y, f(y), h / 2)), h)
 
 
 INTEGRATORS = {"rk4": _rk4, "midpoint": _midpoint}

@@ -161,11 +161,10 @@ class RiderState(NamedTuple):
     intent: Any         # (2,) m/s robot frame: the delayed desired velocity (diagnostic)
     target_speed: Any   # () m/s: the undelayed speed the rider wants now (diagnostic)
     desired_lean: Any   # (2,) rad (pitch, roll) the torso is steered to (diagnostic)
-    corner_cut: Any     # (S-1,) m each corner is cut by (planned once, from the room there)
     room_s: Any         # (ROOM_SAMPLES,) m arc length of the route points the room is known at
     room: Any           # (ROOM_SAMPLES,) m room beside the robot there (clearance less the radius)
     route: Any          # _Route: the route polyline (planned once)
-    corners: Any        # _Corners: its rounded corners (planned once, from corner_cut)
+    corners: Any        # _Corners: its rounded corners (planned once, cut by plan_corner_cuts)
     seen_dist: Any      # () m: the box ahead at the last look (PERCEPTION_RANGE: nothing ahead)
     seen_origin: Any    # (2,) where the robot was then
     seen_dir: Any       # (2,) the unit direction looked along
@@ -415,8 +414,7 @@ def init_rider(profile: RiderProfile, course) -> RiderState:
     cut = plan_corner_cuts(course)
     return RiderState(progress=jnp.asarray(s0, jnp.float32), lag=jnp.zeros((N_LAG, 2), jnp.float32),
                       noise=z2, twist=jnp.float32(0.0), intent=z2, target_speed=jnp.float32(0.0),
-                      desired_lean=z2, corner_cut=cut, room_s=room_s, room=room, route=r,
-                      corners=_corners(r, cut),
+                      desired_lean=z2, room_s=room_s, room=room, route=r, corners=_corners(r, cut),
                       seen_dist=jnp.float32(PERCEPTION_RANGE), seen_origin=z2, seen_dir=z2)
 
 
@@ -542,7 +540,7 @@ def act(profile: RiderProfile, rs: RiderState, obs, course, key, dt,
     twist = rs.twist + beta * (twist_target - rs.twist)
 
     new = RiderState(progress=s, lag=lag, noise=noise, twist=twist, intent=intent,
-                     target_speed=v_target, desired_lean=lean_d, corner_cut=rs.corner_cut,
+                     target_speed=v_target, desired_lean=lean_d,
                      room_s=rs.room_s, room=rs.room, route=rs.route, corners=rs.corners,
                      seen_dist=seen, seen_origin=seen_origin, seen_dir=seen_dir)
     return new, RiderAction(torso_torque=tau, twist_deg=twist)
