@@ -47,9 +47,14 @@ class Weights(NamedTuple):
 #: equal Tc). Heavier time weights (10 to 20, session 1) made the tuner buy speed with
 #: collisions: with the node's defaults shared control is already ~10 % slower than
 #: none in simulation, so every term of the optimum pointed at a weaker field.
+#: Session 4 (README, "Tuning"): on the session 3 model, abu at time 3 tuned a field
+#: 13 % slower than the defaults on the held-out set (time 5: 4 % faster, Ci -37 %), and
+#: mwcu's intrusion 0.8 / effort 0.6 tuned a weak front field (FB_coef 0.1) that cut
+#: held-out Ci by only 25 % (intrusion and effort 0.3: -42 % at Tc -8 %). mWCUs keep the
+#: larger time weight: responsiveness is what they asked for.
 GROUP_WEIGHTS = {
-    "abu": Weights(ci=1.0, time=3.0, intrusion=0.3, oscillation=0.02, effort=0.3),
-    "mwcu": Weights(ci=1.0, time=7.0, intrusion=0.8, oscillation=0.03, effort=0.6),
+    "abu": Weights(ci=1.0, time=5.0, intrusion=0.3, oscillation=0.02, effort=0.3),
+    "mwcu": Weights(ci=1.0, time=7.0, intrusion=0.3, oscillation=0.03, effort=0.3),
     "all": Weights(ci=1.0, time=5.0, intrusion=0.5, oscillation=0.02, effort=0.5),
 }
 
@@ -110,9 +115,16 @@ def smooth_terms(res, ref: Reference, w: Weights, max_seconds: float = 60.0) -> 
             "intrusion": res["intrusiveness"], "oscillation": res["oscillation"], "effort": res["lean_effort"]}
 
 
-def combine(terms: dict, w: Weights, valid) -> jnp.ndarray:
-    """The weighted sum, averaged over the valid (non-diverged) trials."""
+def combine_sums(terms: dict, w: Weights, valid):
+    """(sum of the weighted sum over the valid (non-diverged) trials, their count): the parts
+    of :func:`combine`'s mean, which processes holding different trials can add up."""
     total = (w.ci * terms["ci"] + w.time * terms["time"] + w.intrusion * terms["intrusion"]
              + w.oscillation * terms["oscillation"] + w.effort * terms["effort"])
     valid = jnp.asarray(valid, jnp.float32)
-    return jnp.sum(jnp.where(valid > 0, total, 0.0)) / jnp.maximum(jnp.sum(valid), 1.0)
+    return jnp.sum(jnp.where(valid > 0, total, 0.0)), jnp.sum(valid)
+
+
+def combine(terms: dict, w: Weights, valid) -> jnp.ndarray:
+    """The weighted sum, averaged over the valid (non-diverged) trials."""
+    num, den = combine_sums(terms, w, valid)
+    return num / jnp.maximum(den, 1.0)

@@ -13,6 +13,12 @@ pure function of its seed; the optimiser state is checkpointed after every step
 (atomically), and ``--resume`` continues from it to the same end result.
 Held-out riders and courses (never seen in training) score the defaults and the
 tuned values at the end.
+
+Scale-out: every batch of trials is sharded over the local devices, and under
+``jax.distributed`` (``--coordinator``, ``--num-processes``, ``--process-id``) split
+between processes: each runs its share of every batch and the objective's sums
+(and the gradient's) are added over processes, so every process takes the same
+steps; process 0 writes the checkpoints and the outputs.
 """
 from __future__ import annotations
 
@@ -34,7 +40,7 @@ from tqdm.auto import tqdm
 from optimise import objective, trials
 from pure_jax import __version__
 from pure_jax import params as P
-from pure_jax import sim
+from pure_jax import shard, sim
 from pure_jax.errors import InputError
 from pure_jax.rider import profile as rider_profile
 from pure_jax.world import course as world_course
@@ -150,6 +156,12 @@ class Problem:
     def keys(self, table):
         return trials.trial_keys(self.seed * 1000003, table)
 
+    def local(self, table: trials.TrialTable) -> trials.TrialTable:
+        """This process's share of ``table`` (all of it without ``jax.distributed``): each process
+        runs its own trials of every batch, and the objective's sums are added up over processes."""
+        mine = shard.process_slice(len(table.rider))
+        return trials.TrialTable(*(np.asarray(x)[mine] for x in table))
+
     def reference(self, step: int, table) -> objective.Reference:
         """No-shared-control figures of the same trials (independent of the tuned parameters)."""
         if step not in self._refs:
@@ -166,21 +178,37 @@ class Problem:
         return float(self.exact_population(jnp.asarray(z)[None], MONITOR)[0][0])
 
     def smooth_value_and_grad(self, z, step: int, temperature: float):
-        table = self.step_table(step)
-        ref = self.reference(step, table)
-        prof, courses = trials.take(self.profiles, table.rider), trials.take(self.train_courses, table.course)
-        keys = self.keys(table)
-        return _smooth_vg(self.sim_cfg, self.names, _freeze(self.base), self.w, jnp.asarray(z), prof, courses, keys,
-                          ref, jnp.float32(temperature))
+        """(smooth objective, its gradient in z, exact objective of the same rollouts, mean Ci)
+        on the step's trials, whichever process holds them."""
+        table = self.local(self.step_table(step))
+        d = len(self.names)
+        if len(table.rider):
+            ref = self.reference(step, table)
+            prof, courses = trials.take(self.profiles, table.rider), trials.take(self.train_courses, table.course)
+            parts = _smooth_vg(self.sim_cfg, self.names, _freeze(self.base), self.w, jnp.asarray(z), prof, courses,
+                               self.keys(table), ref, jnp.float32(temperature))
+            parts = np.concatenate([np.ravel(np.asarray(x, np.float64)) for x in parts])
+        else:   # more processes than trials: this one adds nothing
+            parts = np.zeros(d + 5)
+        num, den, grad, num_exact, ci_sum, n = np.split(_sum_over_processes(parts), [1, 2, 2 + d, 3 + d, 4 + d])
+        den = max(float(den[0]), 1.0)
+        return float(num[0]) / den, grad / den, float(num_exact[0]) / den, float(ci_sum[0]) / max(float(n[0]), 1.0)
 
     def exact_population(self, zs, step: int):
-        """Exact objective of each candidate in ``zs`` (P, d) on the step's trials
-        (``step = MONITOR``: on the monitor batch)."""
-        table = self.monitor_table() if step == MONITOR else self.step_table(step)
-        ref = self.reference(step, table)
-        prof, courses = trials.take(self.profiles, table.rider), trials.take(self.train_courses, table.course)
-        return _exact_population(self.sim_cfg, self.names, _freeze(self.base), self.w, jnp.asarray(zs), prof,
-                                 courses, self.keys(table), ref)
+        """Exact objective (P,) of each candidate in ``zs`` (P, d) on the step's trials
+        (``step = MONITOR``: on the monitor batch), and each one's mean Ci (P,)."""
+        table = self.local(self.monitor_table() if step == MONITOR else self.step_table(step))
+        n_pop = int(np.shape(zs)[0])
+        if len(table.rider):
+            ref = self.reference(step, table)
+            prof, courses = trials.take(self.profiles, table.rider), trials.take(self.train_courses, table.course)
+            num, den, ci_sum = _exact_population(self.sim_cfg, self.names, _freeze(self.base), self.w,
+                                                 jnp.asarray(zs), prof, courses, self.keys(table), ref)
+            parts = np.concatenate([np.asarray(x, np.float64) for x in (num, den, ci_sum)] + [[len(table.rider)]])
+        else:
+            parts = np.zeros(3 * n_pop + 1)
+        num, den, ci_sum, n = np.split(_sum_over_processes(parts), [n_pop, 2 * n_pop, 3 * n_pop])
+        return num / np.maximum(den, 1.0), ci_sum / max(float(n[0]), 1.0)
 
     def heldout(self, values: dict, progress=True) -> dict:
         """Defaults-style report (sc and no_sc) of ``values`` on held-out riders and courses."""
@@ -188,6 +216,11 @@ class Problem:
         out, _, _ = evaluate(sim.SimConfig(), values, self.heldout_profiles, self.heldout_specs,
                              self.cfg.heldout_trials, self.seed + 4242, progress=progress)
         return out
+
+
+def _writer() -> bool:
+    """Whether this process writes files (the only one, or process 0 of a jax.distributed job)."""
+    return jax.process_index() == 0
 
 
 def _freeze(d: dict):
@@ -201,15 +234,27 @@ def _sc_results(sim_cfg, names, base, z, prof, courses, keys, temperature):
     return res._asdict()
 
 
+def _sum_over_processes(x: np.ndarray) -> np.ndarray:
+    """``x`` summed over the ``jax.distributed`` processes, in process order (``x`` itself alone)."""
+    if jax.process_count() == 1:
+        return x
+    from jax.experimental import multihost_utils
+    # float32 on the wire (JAX's default dtype; the parts are float32 sums), added in float64
+    return np.sum(np.asarray(multihost_utils.process_allgather(np.asarray(x, np.float32)), np.float64), axis=0)
+
+
 def _smooth_vg_impl(sim_cfg, names, base, w, z, prof, courses, keys, ref, temperature):
+    """The sums behind the smooth objective's mean over these trials, and the gradient of its
+    numerator (the count of valid trials is piecewise constant in z): (num, count, d num/dz,
+    exact-objective num, sum of Ci, trials)."""
     def f(zz):
         res = _sc_results(sim_cfg, names, base, zz, prof, courses, keys, temperature)
         valid = 1.0 - res["diverged"]
-        j = objective.combine(objective.smooth_terms(res, ref, w, sim_cfg.max_seconds), w, valid)
-        j_exactish = objective.combine(objective.exact_terms(res, ref), w, valid)
-        return j, (j, j_exactish, jnp.mean(res["Ci"]))
-    grad, aux = jax.jacfwd(f, has_aux=True)(z)
-    return aux[0], grad, aux[1], aux[2]
+        num, den = objective.combine_sums(objective.smooth_terms(res, ref, w, sim_cfg.max_seconds), w, valid)
+        num_exact, _ = objective.combine_sums(objective.exact_terms(res, ref), w, valid)
+        return num, (num, den, num_exact, jnp.sum(res["Ci"]))
+    grad, (num, den, num_exact, ci_sum) = jax.jacfwd(f, has_aux=True)(z)
+    return num, den, grad, num_exact, ci_sum, jnp.float32(keys.shape[0])
 
 
 _smooth_vg = jax.jit(_smooth_vg_impl, static_argnums=(0, 1, 2, 3))
@@ -224,7 +269,8 @@ def _exact_population_impl(sim_cfg, names, base, w, zs, prof, courses, keys, ref
     terms = objective.exact_terms(res, ref_all)
     valid = (1.0 - res["diverged"]).reshape(n_pop, n)
     terms = {k: v.reshape(n_pop, n) for k, v in terms.items()}
-    return jax.vmap(lambda t, v: objective.combine(t, w, v))(terms, valid), jnp.mean(res["Ci"].reshape(n_pop, n), 1)
+    num, den = jax.vmap(lambda t, v: objective.combine_sums(t, w, v))(terms, valid)
+    return num, den, jnp.sum(res["Ci"].reshape(n_pop, n), 1)
 
 
 _exact_population = jax.jit(_exact_population_impl, static_argnums=(0, 1, 2, 3))
@@ -286,7 +332,7 @@ def run_method(problem: Problem, method: str, out_dir: str, stem: str, resume: b
     if state["monitor0"] is None:
         state["monitor0"] = problem.monitor(z0)  # the node's defaults on the monitor batch
     bar = tqdm(total=cfg.steps, initial=state["step"], desc=f"tune {stem} [{method}]", unit="step",
-               disable=not progress)
+               disable=not (progress and _writer()))
     n_per_step = problem.n_riders * min(cfg.courses_per_step, len(problem.train_specs))
     while state["step"] < cfg.steps:
         k = state["step"]
@@ -318,7 +364,8 @@ def run_method(problem: Problem, method: str, out_dir: str, stem: str, resume: b
         entry["values"] = {n: float(v) for n, v in zip(names, np.asarray(to_values(jnp.asarray(z_new), names)))}
         state = dict(state, step=k + 1, z=np.asarray(z_new), opt=new_opt, rollouts=state["rollouts"] + rollouts,
                      history=state["history"] + [entry])
-        save_checkpoint(path, state)
+        if _writer():
+            save_checkpoint(path, state)
         bar.set_postfix(objective=f"{entry['objective']:.3f}", Ci=f"{entry['Ci']:.2f}")
         bar.update(1)
     bar.close()
@@ -362,8 +409,8 @@ def tune_one(stem: str, group: str, profiles, heldout_profiles, args, cfg: TuneC
         tuned = P.validate(dict(base))
         main_method = "defaults"
     print(f"{stem}: held-out evaluation (defaults vs tuned)...", file=sys.stderr)
-    before = problem.heldout(base, progress)
-    after = problem.heldout(tuned, progress)
+    before = problem.heldout(base, progress and _writer())
+    after = problem.heldout(tuned, progress and _writer())
     elapsed = time.perf_counter() - t0
     provenance = {
         "group": group, "rider": stem if stem != group else None, "method": main_method, "methods_run": list(methods),
@@ -380,6 +427,8 @@ def tune_one(stem: str, group: str, profiles, heldout_profiles, args, cfg: TuneC
               f"method {main_method} · seed {args.seed}",
               f"held-out Ci {ci0:.2f} -> {ci1:.2f}, Tc {tc0:.1f} -> {tc1:.1f} s (defaults -> tuned, shared control)",
               f"pure-jax {__version__}, {provenance['date']}; full provenance in {stem}.json"]
+    if not _writer():   # with jax.distributed every process has the same result; process 0 writes it
+        return provenance
     # Only the tuned names (others are the node's defaults) go into the node's file.
     P.write_params(os.path.join(out_dir, f"{stem}.yaml"), {n: tuned[n] for n in names}, provenance, header)
     convergence_figure({m: (s["monitor0"], s["history"]) for m, s in states.items()},
@@ -425,5 +474,6 @@ def main(args) -> int:
     train = rider_profile.sample_population(jax.random.fold_in(key, 1), args.group, cfg.riders)
     held = rider_profile.sample_population(jax.random.fold_in(key, 2), args.group, cfg.heldout_riders)
     tune_one(args.group, args.group, train, held, args, cfg, names, args.out)
-    print(f"wrote {os.path.join(args.out, args.group + '.yaml')} and .json")
+    if _writer():
+        print(f"wrote {os.path.join(args.out, args.group + '.yaml')} and .json")
     return 0

@@ -70,3 +70,29 @@ def test_two_processes_on_loopback_agree_with_one(single, tmp_path):
         multi = dict(np.load(path))
         assert int(multi["processes"]) == 2
         _assert_same(single, multi)
+
+
+TUNE_SCRIPT = os.path.join(os.path.dirname(__file__), "scripts", "multiprocess_tune.py")
+
+
+def test_the_tuners_objective_and_gradient_over_two_processes_agree_with_one(tmp_path):
+    """Each process runs its share of the trials (3 split 2 + 1) and the sums are added over
+    processes: the CMA-ES fitnesses, the smooth objective and its gradient are one process's,
+    up to float32 rounding of the partial sums (1e-5 relative)."""
+    def run(args):
+        env = {k: v for k, v in os.environ.items() if k != "XLA_FLAGS"}
+        return subprocess.Popen([sys.executable, TUNE_SCRIPT, *args], env=env, stdout=subprocess.PIPE,
+                                stderr=subprocess.PIPE, text=True)
+    addr = f"127.0.0.1:{_free_port()}"
+    paths = [str(tmp_path / f"p{i}.npz") for i in range(2)] + [str(tmp_path / "one.npz")]
+    procs = [run([paths[i], addr, "2", str(i)]) for i in range(2)] + [run([paths[2]])]  # all three at once
+    for p in procs:
+        _wait(p)
+    one = dict(np.load(paths[2]))
+    assert int(one["processes"]) == 1
+    for path in paths[:2]:
+        multi = dict(np.load(path))
+        assert int(multi["processes"]) == 2
+        for k in ("fit", "ci", "value", "grad", "exact", "ci_g"):
+            np.testing.assert_allclose(multi[k], one[k], rtol=1e-5, atol=1e-8, err_msg=k)
+        assert np.all(np.sign(multi["grad"]) == np.sign(one["grad"]))

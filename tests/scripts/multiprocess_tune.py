@@ -1,0 +1,32 @@
+"""The tuner's objective and gradient on a tiny job, optionally as one of several jax.distributed processes.
+
+usage: multiprocess_tune.py OUT.npz [COORDINATOR NUM_PROCESSES PROCESS_ID]
+Writes what one CMA-ES step and one gradient step read (every process gets the whole result).
+"""
+import dataclasses
+import sys
+
+import numpy as np
+
+if len(sys.argv) > 2:
+    from pure_jax import shard
+    shard.initialize(sys.argv[2], int(sys.argv[3]), int(sys.argv[4]))
+
+import jax  # noqa: E402
+import jax.numpy as jnp  # noqa: E402
+
+from optimise import objective, tune  # noqa: E402
+from pure_jax import params as P  # noqa: E402
+from pure_jax.rider import profile as rider_profile  # noqa: E402
+
+# 3 riders x 1 course: 3 trials per batch, split 2 + 1 between two processes
+cfg = dataclasses.replace(tune.TuneConfig.quick(), riders=3, train_courses=("gen:st:1",), courses_per_step=1,
+                          max_seconds=1.0)
+names = ("eta", "zeta", "epsilon", "FB_coef", "LR_coef")
+profiles = rider_profile.sample_population(jax.random.key(1), "all", 3)
+problem = tune.Problem(cfg, profiles, names, P.defaults(), objective.GROUP_WEIGHTS["all"], seed=3)
+z0 = tune.from_values(P.defaults(), names)
+pop = jnp.stack([jnp.asarray(z0), jnp.asarray(z0) + 0.5])
+fit, ci = problem.exact_population(pop, 0)
+value, grad, exact, ci_g = problem.smooth_value_and_grad(jnp.asarray(z0), 0, 0.05)
+np.savez(sys.argv[1], processes=jax.process_count(), fit=fit, ci=ci, value=value, grad=grad, exact=exact, ci_g=ci_g)
