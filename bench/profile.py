@@ -1,0 +1,137 @@
+"""Where the closed loop's time goes: kernel time by the source function that made each kernel.
+
+``python -m bench.profile [--batch 512] [--seconds 1] [--devices 1] [--top 25]``
+
+Runs the reduced closed loop once to compile and once under ``jax.profiler`` (a Perfetto
+trace, read back here), then attributes every kernel's time to the innermost Python
+function of its HLO instruction's stack frame (XLA keeps JAX's source locations in the
+compiled module). Prints the share of each function, the scan's ray casting, the
+controller and the rider first. ``--sweep 1024,2048,4096`` instead prints throughput
+against batch size (compile apart, as ``pure-jax bench``).
+
+Shares are of kernel time on the devices; a loaded machine stretches them alike.
+"""
+from __future__ import annotations
+
+import argparse
+import collections
+import glob
+import gzip
+import json
+import os
+import re
+import sys
+import tempfile
+import time
+
+
+def _frames(hlo_text: str) -> dict[str, tuple[str, str, int]]:
+    """Instruction name -> (file, function, line) of its innermost stack frame."""
+    files, funcs, locs, frames = {}, {}, {}, {}
+    section = None
+    for line in hlo_text.split("\n"):
+        if line in ("FileNames", "FunctionNames", "FileLocations", "StackFrames"):
+            section = line
+            continue
+        if section and not line.strip():
+            section = None
+            continue
+        if section == "FileNames":
+            i, name = line.split(" ", 1)
+            files[int(i)] = os.path.basename(name.strip('"'))
+        elif section == "FunctionNames":
+            i, name = line.split(" ", 1)
+            funcs[int(i)] = name.strip('"')
+        elif section == "FileLocations":
+            m = re.match(r"(\d+) \{file_name_id=(\d+) function_name_id=(\d+) line=(\d+)", line)
+            if m:
+                locs[int(m.group(1))] = (files[int(m.group(2))], funcs[int(m.group(3))], int(m.group(4)))
+        elif section == "StackFrames":
+            m = re.match(r"(\d+) \{file_location_id=(\d+)", line)
+            if m:
+                frames[int(m.group(1))] = int(m.group(2))
+    out = {}
+    for line in hlo_text.split("\n"):
+        m = re.match(r"\s*(?:ROOT )?%([\w.\-]+) = .*?stack_frame_id=(\d+)", line)
+        if m and int(m.group(2)) in frames:
+            out[m.group(1)] = locs.get(frames[int(m.group(2))], ("?", "?", 0))
+    return out
+
+
+def _kernel_times(trace_dir: str) -> collections.Counter:
+    """Total duration (us) per trace event name (kernel names carry their HLO instruction name)."""
+    path = glob.glob(os.path.join(trace_dir, "**", "*.trace.json.gz"), recursive=True)[0]
+    with gzip.open(path) as f:
+        events = json.load(f)["traceEvents"]
+    times = collections.Counter()
+    for e in events:
+        if e.get("ph") == "X" and "dur" in e:
+            times[e["name"].split(":")[0]] += e["dur"]
+    return times
+
+
+def _loop(batch: int, seconds: float):
+    import jax
+    from bench.run import _inputs
+    from pure_jax import params as P, shard, sim
+    cfg = sim.SimConfig(max_seconds=seconds, early_exit=False)
+    params = P.controller_params()
+    inputs = shard.shard_batch(_inputs(batch))
+    return jax.jit(lambda *a: sim.batched_rollout(cfg, params, *a)), inputs
+
+
+def profile(batch: int, seconds: float, top: int) -> None:
+    import jax
+    fn, inputs = _loop(batch, seconds)
+    where = _frames(fn.lower(*inputs).compile().as_text())
+    jax.block_until_ready(fn(*inputs))
+    with tempfile.TemporaryDirectory() as d:
+        with jax.profiler.trace(d, create_perfetto_trace=True):
+            t0 = time.perf_counter()
+            jax.block_until_ready(fn(*inputs))
+            wall = time.perf_counter() - t0
+        times = _kernel_times(d)
+    loops = sum(us for name, us in times.items() if name in where and name.startswith(("while", "cond")))
+    # A while or conditional thunk's own event excludes the kernels of its body (they have
+    # their own): it is the loop's overhead (its state copies), charged to the function that
+    # made the loop. Thunks may run concurrently, so the total can exceed the wall time.
+    by_fn = collections.Counter()
+    for name, us in times.items():
+        if name in where:
+            f, fun, _ = where[name]
+            by_fn[f"{f}:{fun}"] += us
+    total = sum(by_fn.values())
+    print(f"batch {batch}, {seconds} s simulated, {jax.local_device_count()} device(s), {wall * 1e3:.0f} ms wall "
+          f"(traced): {total / 1e3:.1f} ms of thunk time attributed, {loops / 1e3:.1f} ms of it in loop thunks")
+    for key, us in by_fn.most_common(top):
+        print(f"  {100 * us / total:5.1f} %  {us / 1e3:8.2f} ms  {key}")
+
+
+def sweep(batches, seconds: float) -> None:
+    from bench.run import closed_loop
+    for b in batches:
+        r = closed_loop("reduced", b, seconds)
+        print(f"batch {b}: {r['rider_seconds_per_s']:.0f} rider-s/s (compile {r['compile_s']:.1f} s apart)")
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m bench.profile", description=__doc__.split("\n\n")[0])
+    ap.add_argument("--batch", type=int, default=512)
+    ap.add_argument("--seconds", type=float, default=1.0)
+    ap.add_argument("--devices", type=int, default=1, help="JAX CPU devices (set before JAX starts)")
+    ap.add_argument("--top", type=int, default=25)
+    ap.add_argument("--sweep", type=str, default=None, help="comma-separated batch sizes: throughput instead")
+    a = ap.parse_args(argv)
+    if "jax" in sys.modules:
+        raise SystemExit("bench.profile must set the device count before JAX is imported")
+    os.environ["XLA_FLAGS"] = (os.environ.get("XLA_FLAGS", "")
+                               + f" --xla_force_host_platform_device_count={a.devices}").strip()
+    if a.sweep:
+        sweep([int(x) for x in a.sweep.split(",")], max(a.seconds, 2.0))
+    else:
+        profile(a.batch, a.seconds, a.top)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
