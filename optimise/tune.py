@@ -18,7 +18,8 @@ Scale-out: every batch of trials is sharded over the local devices, and under
 ``jax.distributed`` (``--coordinator``, ``--num-processes``, ``--process-id``) split
 between processes: each runs its share of every batch and the objective's sums
 (and the gradient's) are added over processes, so every process takes the same
-steps; process 0 writes the checkpoints and the outputs.
+steps; process 0 writes the checkpoints and the outputs (``--resume`` over several hosts
+therefore needs ``--out`` on a filesystem they share).
 """
 from __future__ import annotations
 
