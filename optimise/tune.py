@@ -184,14 +184,13 @@ class Problem:
         table = self.local(self.step_table(step))
         d = len(self.names)
         if len(table.rider):
-            ref = self.reference(step, table)
-            prof, courses = trials.take(self.profiles, table.rider), trials.take(self.train_courses, table.course)
-            parts = _smooth_vg(self.sim_cfg, self.names, _freeze(self.base), self.w, jnp.asarray(z), prof, courses,
-                               self.keys(table), ref, jnp.float32(temperature))
-            parts = np.concatenate([np.ravel(np.asarray(x, np.float64)) for x in parts])
+            parts = _smooth_vg(self.sim_cfg, self.names, _freeze(self.base), self.w, jnp.asarray(z),
+                               *self._inputs(step, table), jnp.float32(temperature))
+            parts = np.concatenate([np.ravel(np.asarray(x, np.float64)) for x in parts] + [[len(table.rider)]])
         else:   # more processes than trials: this one adds nothing
             parts = np.zeros(d + 5)
-        num, den, grad, num_exact, ci_sum, n = np.split(_sum_over_processes(parts), [1, 2, 2 + d, 3 + d, 4 + d])
+        parts = shard.sum_over_processes(parts)
+        num, den, grad, num_exact, ci_sum, n = np.split(parts, [1, 2, 2 + d, 3 + d, 4 + d])
         den = max(float(den[0]), 1.0)
         return float(num[0]) / den, grad / den, float(num_exact[0]) / den, float(ci_sum[0]) / max(float(n[0]), 1.0)
 
@@ -201,15 +200,18 @@ class Problem:
         table = self.local(self.monitor_table() if step == MONITOR else self.step_table(step))
         n_pop = int(np.shape(zs)[0])
         if len(table.rider):
-            ref = self.reference(step, table)
-            prof, courses = trials.take(self.profiles, table.rider), trials.take(self.train_courses, table.course)
             num, den, ci_sum = _exact_population(self.sim_cfg, self.names, _freeze(self.base), self.w,
-                                                 jnp.asarray(zs), prof, courses, self.keys(table), ref)
+                                                 jnp.asarray(zs), *self._inputs(step, table))
             parts = np.concatenate([np.asarray(x, np.float64) for x in (num, den, ci_sum)] + [[len(table.rider)]])
         else:
             parts = np.zeros(3 * n_pop + 1)
-        num, den, ci_sum, n = np.split(_sum_over_processes(parts), [n_pop, 2 * n_pop, 3 * n_pop])
+        num, den, ci_sum, n = np.split(shard.sum_over_processes(parts), [n_pop, 2 * n_pop, 3 * n_pop])
         return num / np.maximum(den, 1.0), ci_sum / max(float(n[0]), 1.0)
+
+    def _inputs(self, step: int, table):
+        """(profiles, courses, keys, no-shared-control reference) of ``table``'s trials."""
+        return (trials.take(self.profiles, table.rider), trials.take(self.train_courses, table.course),
+                self.keys(table), self.reference(step, table))
 
     def heldout(self, values: dict, progress=True) -> dict:
         """Defaults-style report (sc and no_sc) of ``values`` on held-out riders and courses."""
@@ -235,19 +237,10 @@ def _sc_results(sim_cfg, names, base, z, prof, courses, keys, temperature):
     return res._asdict()
 
 
-def _sum_over_processes(x: np.ndarray) -> np.ndarray:
-    """``x`` summed over the ``jax.distributed`` processes, in process order (``x`` itself alone)."""
-    if jax.process_count() == 1:
-        return x
-    from jax.experimental import multihost_utils
-    # float32 on the wire (JAX's default dtype; the parts are float32 sums), added in float64
-    return np.sum(np.asarray(multihost_utils.process_allgather(np.asarray(x, np.float32)), np.float64), axis=0)
-
-
 def _smooth_vg_impl(sim_cfg, names, base, w, z, prof, courses, keys, ref, temperature):
     """The sums behind the smooth objective's mean over these trials, and the gradient of its
     numerator (the count of valid trials is piecewise constant in z): (num, count, d num/dz,
-    exact-objective num, sum of Ci, trials)."""
+    exact-objective num, sum of Ci)."""
     def f(zz):
         res = _sc_results(sim_cfg, names, base, zz, prof, courses, keys, temperature)
         valid = 1.0 - res["diverged"]
@@ -255,7 +248,7 @@ def _smooth_vg_impl(sim_cfg, names, base, w, z, prof, courses, keys, ref, temper
         num_exact, _ = objective.combine_sums(objective.exact_terms(res, ref), w, valid)
         return num, (num, den, num_exact, jnp.sum(res["Ci"]))
     grad, (num, den, num_exact, ci_sum) = jax.jacfwd(f, has_aux=True)(z)
-    return num, den, grad, num_exact, ci_sum, jnp.float32(keys.shape[0])
+    return num, den, grad, num_exact, ci_sum
 
 
 _smooth_vg = jax.jit(_smooth_vg_impl, static_argnums=(0, 1, 2, 3))

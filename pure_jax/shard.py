@@ -10,7 +10,8 @@ JAX is imported); on a GPU machine they are its GPUs.
 Across processes (a cluster, or two processes on loopback), :func:`initialize`
 starts ``jax.distributed``; each process runs its own slice of the trial table
 (:func:`process_slice`) and :func:`gather` concatenates every slice on every
-process, so all processes end with the same, complete result.
+process, so all processes end with the same, complete result; :func:`sum_over_processes`
+adds up partial sums (the tuner's objective over each process's trials).
 """
 from __future__ import annotations
 
@@ -76,3 +77,13 @@ def gather(tree):
         g = np.asarray(multihost_utils.process_allgather(padded))  # (processes, width, ...)
         return np.concatenate([g[i, : sizes[i]] for i in range(len(sizes))])
     return jax.tree_util.tree_map(pad_gather, tree)
+
+
+def sum_over_processes(x: np.ndarray) -> np.ndarray:
+    """``x`` (1-D) summed over the ``jax.distributed`` processes, in process order (``x`` itself
+    alone): the partial sums of a mean whose terms the processes hold between them."""
+    if jax.process_count() == 1:
+        return x
+    from jax.experimental import multihost_utils
+    # float32 on the wire (JAX's default dtype; the parts are float32 sums), added in float64
+    return np.sum(np.asarray(multihost_utils.process_allgather(np.asarray(x, np.float32)), np.float64), axis=0)
