@@ -41,7 +41,7 @@ def machine() -> str:
 
 def _inputs(batch: int, seed: int = 0):
     from optimise import trials
-    from pure_jax.rider import profile as rider_profile
+    from pure_jax.rider import behaviour, profile as rider_profile
     from pure_jax.world import course as world_course
     specs = [world_course.load_course(n) for n in world_course.STUDY_COURSES.values()]
     courses = world_course.stack_courses(specs)
@@ -80,7 +80,7 @@ def closed_loop(backend: str, batch: int, seconds: float, n_beams: int = 360) ->
             "scan_hz": cfg.control_hz / cfg.scan_every, "control_hz": cfg.control_hz, "sim_seconds": seconds,
             "wall_s": best, "compile_s": max(first - best, 0.0), "flops_per_rider_second": flops,
             "cull_boxes": cfg.cull_boxes, "contact_boxes": cfg.contact_boxes, "devices": jax.local_device_count(),
-            "rider_perception_hz": cfg.control_hz / max(cfg.perceive_every, 1)}
+            "rider_plan_hz": cfg.control_hz / cfg.scan_every}
 
 
 def _flops(fn, *args) -> float:
@@ -117,16 +117,16 @@ def loop_flops_per_rider_second(cfg, params, inputs) -> float:
     ranges = jnp.full((n, cfg.n_beams), 3.0)
     feat = jax.vmap(lambda r: papf.prepare_scan(params, r, angles))(ranges)
 
-    held = cfg.perceive_every > 1
+    obs = jax.vmap(lambda st: sim.get_backend(cfg.backend).observe(st.phys))(s0)
+    plan_fn = lambda pr, rs, o, c, t: behaviour.plan(pr, rs, o, c, params.max_speed, t)
+    _, plans = jax.vmap(plan_fn)(prof, s0.rider, obs, course, tes)
+    draws = jnp.zeros((n, 2))
 
-    def tick(pr, c, g, b, f, t, bd, m, st, sb, i):
-        return sim._control_tick(cfg, params, m, 0.0, pr, c, g, b, f, t, bd, (st, sb), i)
-    # a tick between the rider's looks ahead, plus a look's share (once per perceive_every ticks)
-    args = (prof, course, geo, boxes, feat, tes, body, mode, s0, sub)
-    f_tick = _flops(jax.vmap(lambda *a: tick(*a, 1)), *args)    # i static: the look is in or out
-    if held:
-        f_look = _flops(jax.vmap(lambda *a: tick(*a, 0)), *args) - f_tick
-        f_tick += max(f_look, 0.0) / cfg.perceive_every
+    def tick(pr, c, g, b, f, t, bd, m, pl, st, sb, z):
+        return sim._control_tick(cfg, params, m, 0.0, pr, c, g, b, f, t, bd, pl, (st, sb), z)
+    # a control tick, plus the rider's plan's share (once per scan period)
+    f_tick = _flops(jax.vmap(tick), prof, course, geo, boxes, feat, tes, body, mode, plans, s0, sub, draws)
+    f_tick += _flops(jax.vmap(plan_fn), prof, s0.rider, obs, course, tes) / cfg.scan_every
     chunk = course._replace(box_center=course.box_center[:, :8], box_half=course.box_half[:, :8],
                             box_yaw=course.box_yaw[:, :8], box_mask=course.box_mask[:, :8])
     pose = jnp.zeros((n, 3))

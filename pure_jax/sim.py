@@ -18,9 +18,11 @@ the contacts and collision accounting only the boxes within reach of the robot d
 period (:func:`_contact_boxes`, ``contact_boxes``); the rider perceives the whole course.
 ``cull_boxes=0, contact_boxes=0`` gives the full loop (tests/test_cull.py compares them).
 
-Rider perception (a modelling choice, ``perceive_every``): the rider looks for the box ahead
-(behaviour._box_ahead) once per scan period, 20 Hz, and holds what they saw in between, less
-the distance travelled (behaviour.act ``fresh``); ``perceive_every=1`` looks every tick.
+Rider (a modelling choice): the rider plans once per scan period, 20 Hz (behaviour.plan: they
+look for the box ahead, steer, choose a speed and a heading from what they see at the
+period's start), and acts on the plan every control tick (behaviour.tick: the reaction
+delay, the torso's lean and noise, the twist). A person perceives and decides at tens of
+Hz, not at the node's 200 Hz; their reaction delay (0.1-0.6 s) dwarfs the 50 ms hold.
 
 Trials that end badly are never averaged in silently: a fall (tilt beyond 30
 degrees) counts as a failure and under ``fell``; a non-finite state is a
@@ -62,7 +64,6 @@ class SimConfig:
     early_exit: bool = True        # while_loop that stops when the trial is over (not reverse-differentiable)
     cull_boxes: int = 56           # boxes the scan tests per scan period (0: every box); see _scan_boxes
     contact_boxes: int = 8         # boxes the contacts and collisions test per scan period (0: every box)
-    perceive_every: int = 10       # control ticks per rider perception of the box ahead (20 Hz; 1: every tick)
     remat: bool = False            # jax.checkpoint each scan period: reverse mode stores only the period carries
 
     @property
@@ -329,17 +330,14 @@ _PER_BOX = ("klass", "in_contact", "closed", "clear_time", "peak_depth", "peak_s
 
 
 def _control_tick(cfg: SimConfig, params, mode, temperature, profile, course, g, boxes, features, tes, body,
-                  carry, i=0):
+                  plan, carry, draw):
     s, sub = carry
-    # sub: the collision state of the period's contact boxes (None: every box); i: tick of
-    # the period (not batched: the rider looks ahead on ticks i = 0, perceive_every, ...)
+    # sub: the collision state of the period's contact boxes (None: every box); plan: the
+    # rider's plan of the period; draw: (2,) normal numbers for this tick's torso noise
     backend = get_backend(cfg.backend)
     dt = cfg.dt
-    key, k_rider = jax.random.split(s.key)
     obs = backend.observe(s.phys)
-    fresh = None if cfg.perceive_every <= 1 else (i % cfg.perceive_every) == 0
-    rider_state, action = behaviour.act(profile, s.rider, obs, course, k_rider, dt, max_speed=params.max_speed,
-                                        ranges=tes, fresh=fresh)
+    rider_state, action = behaviour.tick(profile, s.rider, plan, obs, draw, dt)
     usr = mapping.lean_to_command(params.max_speed, params.ball_radius, tes, obs, action.twist_deg)
     ctrl, out = papf.tick_prepared(params, s.ctrl, features, usr, obs.vel_robot, mode, False, temperature)
     phys = backend.step(s.phys, _command_from_controller(out.vel_cmd, params), action.torso_torque, s.force, body)
@@ -388,11 +386,11 @@ def _control_tick(cfg: SimConfig, params, mode, temperature, profile, course, g,
     )
     progress = jnp.maximum(s.progress, _route_progress(g, new_obs.pos))
     new = LoopState(phys, force, ctrl, rider_state, coll, s.ranges, out.vel_cmd, sign, t, finished, finish_time,
-                    done, progress, acc, key)
+                    done, progress, acc, s.key)
     # Each part keeps the dtype it started with (modules may fix float32 for their state).
     new = jax.tree_util.tree_map(lambda n, o: n.astype(o.dtype), new, s)
     # A trial that is over stays as it ended: nothing after the end counts.
-    return _tree_where(s.done, (s._replace(key=key), sub), (new, new_sub))
+    return _tree_where(s.done, (s, sub), (new, new_sub))
 
 
 def _scan_period(cfg: SimConfig, params, mode, temperature, profile, course, tes, body, s: LoopState,
@@ -401,7 +399,7 @@ def _scan_period(cfg: SimConfig, params, mode, temperature, profile, course, tes
     ``scan_every`` control ticks (contacts with the boxes within reach, :func:`_contact_boxes`)."""
     g = _geometry(course) if g is None else g
     pose = get_backend(cfg.backend).observe(s.phys)
-    key, k_noise = jax.random.split(s.key)
+    key, k_noise, k_rider = jax.random.split(s.key, 3)
     angles = world_scan.beam_angles(cfg.n_beams)[2]
     pose3 = jnp.concatenate([pose.pos, pose.yaw[None]])
     speed = jnp.sqrt(jnp.sum(pose.vel ** 2))
@@ -424,10 +422,14 @@ def _scan_period(cfg: SimConfig, params, mode, temperature, profile, course, tes
     else:
         cidx, sub = None, None
         boxes = _Boxes(course.box_center, course.box_half, g.box_c, g.box_s, course.box_mask)
+    # the rider plans once per period (looks ahead, steers, picks a speed and a heading) from
+    # what they see at its start, and acts on the plan every tick
+    rider, plan = behaviour.plan(profile, s.rider, pose, course, params.max_speed, tes)
+    s = s._replace(rider=_tree_where(s.done, s.rider, rider))
+    draws = jax.random.normal(k_rider, (cfg.scan_every, 2), jnp.float32)
     tick = functools.partial(_control_tick, cfg, params, mode, temperature, profile, course, g, boxes, features,
-                             tes, body)
-    (s, sub), _ = jax.lax.scan(lambda c, i: (tick(c, i), None), (s, sub),
-                               jnp.arange(cfg.scan_every, dtype=jnp.int32), unroll=_UNROLL_TICKS)
+                             tes, body, plan)
+    (s, sub), _ = jax.lax.scan(lambda c, z: (tick(c, z), None), (s, sub), draws, unroll=_UNROLL_TICKS)
     if sub is not None:
         coll = s.coll._replace(failed=sub.failed,
                                **{f: getattr(s.coll, f).at[cidx].set(getattr(sub, f)) for f in _PER_BOX})

@@ -148,7 +148,7 @@ HEADING_LEAD = 0.5         # m: the heading point lies this far beyond the looka
 YAW_DAMPING = 0.6          # s: twist eased off per rad/s of yaw rate already under way (calibrated)
 ALIGN_COS = 0.0            # speed falls to 0 as the heading error to d reaches acos(ALIGN_COS) = 90 deg
 ANTICIPATION = 1.0         # lateral anticipation time = 1.0 reaction_delay + 0.6 s (calibrated)
-ANTICIPATION_EXTRA = 0.6   # s (calibrated, was 0.3)
+ANTICIPATION_EXTRA = 0.7   # s (calibrated: 0.3 -> 0.6 in session 2, 0.7 in session 5)
 DEFAULT_MAX_SPEED = LIVE_PARAMS["max_speed"].default
 _TINY = 1e-9
 
@@ -418,23 +418,34 @@ def init_rider(profile: RiderProfile, course) -> RiderState:
                       seen_dist=jnp.float32(PERCEPTION_RANGE), seen_origin=z2, seen_dir=z2)
 
 
-def act(profile: RiderProfile, rs: RiderState, obs, course, key, dt,
-        max_speed=DEFAULT_MAX_SPEED, ranges: TesRanges | None = None, fresh=None):
-    """One control tick of the rider: (new RiderState, RiderAction).
+class Plan(NamedTuple):
+    """What the rider decides once per look (:func:`plan`) and acts on every tick (:func:`tick`)."""
 
-    ``max_speed`` (m/s) is the node's max_speed the rider learned the lean scale under
-    (default the node's 1.0); ``ranges`` the TES ranges in use (default tes_ranges(profile)).
-    ``fresh``: None, the rider looks for the box ahead every tick; else a bool (traced or
-    not; in a vmap it must not be batched, so the look is skipped, not computed and
-    discarded): where True the rider looks (:func:`_box_ahead`), elsewhere they hold what
-    they saw, less the distance travelled along the direction they looked since (clipped
-    to [0, 7 m]; nothing ahead stays nothing ahead).
-    A rider perceives at tens of Hz, not at the node's 200 Hz: the closed loop looks once
-    per scan period (20 Hz, pure_jax.sim ``perceive_every``).
+    desired_world: Any  # (2,) m/s world frame: the undelayed velocity the rider wants
+    heading_dir: Any    # (2,) unit world direction the rider wants the robot to face
+    lean_gain: Any      # (2,) rad of desired lean per m/s of command (full lean / max_speed)
+    lean_max: Any       # (2,) rad: the desired lean's soft limit (LEAN_ROM_FRACTION of half the ROM)
+    kp: Any             # Nm/rad: torso PD toward the desired lean
+    kd: Any             # Nm s/rad
+    stiffness: Any      # Nm/rad: the trunk model's passive stiffness (held against)
+    topple: Any         # Nm: m g d of the torso
+    max_moment: Any     # (2,) Nm (sagittal, frontal): the torque's soft limit
+    yaw_ranges: Any     # (2,) deg: the TES twist ranges (left, right)
+
+
+def plan(profile: RiderProfile, rs: RiderState, obs, course, max_speed=DEFAULT_MAX_SPEED,
+         ranges: TesRanges | None = None, look=None):
+    """The rider's decisions (steps 1-3 and 6's heading point): (new RiderState, :class:`Plan`).
+
+    ``look``: None or True, the rider looks for the box ahead (:func:`_box_ahead`); False,
+    they hold what they saw, less the distance travelled along the direction they looked
+    since (clipped to [0, 7 m]; nothing ahead stays nothing ahead); a traced bool (not
+    batched in a vmap) chooses between the two with a ``lax.cond``.
+    The closed loop plans once per scan period (20 Hz; a rider perceives and decides at tens
+    of Hz, not at the node's 200 Hz) and acts on the plan every tick (:func:`tick`).
     """
     if ranges is None:
         ranges = tes_ranges(profile)
-    dt = jnp.asarray(dt, jnp.float32)
     pos = jnp.asarray(obs.pos, jnp.float32)
     yaw = jnp.asarray(obs.yaw, jnp.float32)
     vel = jnp.asarray(obs.vel, jnp.float32)
@@ -459,18 +470,18 @@ def act(profile: RiderProfile, rs: RiderState, obs, course, key, dt,
     # 3. speed
     v_turn = _corner_limits(r, corners, s, lookahead, profile)
 
-    def look():
+    def looked():
         return tuple(jnp.asarray(x, jnp.float32) for x in (_box_ahead(course, pos, d), pos, d))
 
-    def hold():
+    def held():
         gone = jnp.clip(rs.seen_dist - jnp.sum((pos - rs.seen_origin) * rs.seen_dir), 0.0, PERCEPTION_RANGE)
         seen = jnp.where(rs.seen_dist >= PERCEPTION_RANGE, PERCEPTION_RANGE, gone)
         return tuple(jnp.asarray(x, jnp.float32) for x in (seen, rs.seen_origin, rs.seen_dir))
 
-    if fresh is None or isinstance(fresh, bool):   # known now: no cond traced
-        seen, seen_origin, seen_dir = look() if fresh in (None, True) else hold()
+    if look is None or isinstance(look, bool):   # known now: no cond traced
+        seen, seen_origin, seen_dir = looked() if look in (None, True) else held()
     else:
-        seen, seen_origin, seen_dir = jax.lax.cond(fresh, look, hold)
+        seen, seen_origin, seen_dir = jax.lax.cond(look, looked, held)
     gap = seen - STOP_MARGIN
     # boxes beyond the next turn are the wall where the path turns, not something in the
     # way: the corner's own speed limit handles them (else a rider held up at a corner
@@ -491,9 +502,41 @@ def act(profile: RiderProfile, rs: RiderState, obs, course, key, dt,
     v_target = _relu_s(_softmin(limits, SPEED_SOFTMIN) + MAX_BACK_OFF) - MAX_BACK_OFF
     desired_world = v_target * tangent + v_lat * normal
 
+    # 6. heading: face the route ahead, a point beyond the lookahead at the speed the rider
+    # means to ride (not the speed the node has slowed them to: else the point collapses
+    # onto the robot where shared control slows it at a corner, and the robot stops turning)
+    heading_speed = jnp.maximum(speed, v_target)
+    carrot_h, _ = _reference(r, corners, s + CARROT_MIN + profile.preview * heading_speed + HEADING_LEAD)
+    hv = carrot_h - pos
+    heading_dir = hv / _norm(hv)
+
+    # the torso's control constants (the rider's own body, the TES ranges in use)
+    tm = trunk_model(profile)
+    rom_half = jnp.deg2rad(0.5 * jnp.stack([profile.rom_sagittal_deg, profile.rom_frontal_deg]))
+    pl = Plan(desired_world=desired_world, heading_dir=heading_dir,
+              lean_gain=full_lean(profile, ranges) / jnp.asarray(max_speed, jnp.float32) * jnp.ones(2),
+              lean_max=LEAN_ROM_FRACTION * rom_half,
+              kp=tm.inertia * profile.torso_wn ** 2,
+              kd=jnp.maximum(2.0 * TORSO_DAMPING * tm.inertia * profile.torso_wn - tm.damping, 0.0),
+              stiffness=tm.stiffness, topple=tm.topple,
+              max_moment=jnp.stack([profile.moment_sagittal_Nm, profile.moment_frontal_Nm]),
+              yaw_ranges=jnp.stack([ranges.yaw_left_deg, ranges.yaw_right_deg]))
+    new = rs._replace(progress=s, target_speed=v_target, seen_dist=seen, seen_origin=seen_origin,
+                      seen_dir=seen_dir)
+    return new, pl
+
+
+def tick(profile: RiderProfile, rs: RiderState, pl: Plan, obs, draw, dt):
+    """One control tick of the rider acting on ``pl`` (steps 4-6): (new RiderState, RiderAction).
+
+    ``draw``: (2,) standard normal numbers for the torso noise of this tick.
+    """
+    dt = jnp.asarray(dt, jnp.float32)
+    yaw = jnp.asarray(obs.yaw, jnp.float32)
+
     # 4. reaction delay (Erlang cascade)
     alpha = 1.0 - jnp.exp(-dt * N_LAG / jnp.maximum(profile.reaction_delay, 1e-3))
-    stages, prev = [], desired_world
+    stages, prev = [], pl.desired_world
     for k in range(N_LAG):
         prev = rs.lag[k] + alpha * (prev - rs.lag[k])
         stages.append(prev)
@@ -507,40 +550,40 @@ def act(profile: RiderProfile, rs: RiderState, obs, course, key, dt,
     # faster than intended: every rider corrects (smooth split, 0.05 m/s scale)
     slower = jax.nn.sigmoid(err * intent / FEEDBACK_SPLIT ** 2)
     cmd = intent + (1.0 - profile.compliance * slower) * profile.feedback_gain * err
-    max_speed = jnp.asarray(max_speed, jnp.float32)
-    lean_full = full_lean(profile, ranges)
-    rom_half = jnp.deg2rad(0.5 * jnp.stack([profile.rom_sagittal_deg, profile.rom_frontal_deg]))
-    lean_max = LEAN_ROM_FRACTION * rom_half
-    lean_d = lean_max * softsat(cmd / max_speed * lean_full / lean_max)
+    lean_d = pl.lean_max * softsat(cmd * pl.lean_gain / pl.lean_max)
 
-    k_noise, _ = jax.random.split(key)
     a_n = jnp.exp(-dt / NOISE_TAU)
-    noise = a_n * rs.noise + profile.jitter * jnp.sqrt(1.0 - a_n * a_n) * jax.random.normal(k_noise, (2,))
+    noise = a_n * rs.noise + profile.jitter * jnp.sqrt(1.0 - a_n * a_n) * jnp.asarray(draw, jnp.float32)
 
-    tm = trunk_model(profile)
-    kp = tm.inertia * profile.torso_wn ** 2
-    kd = jnp.maximum(2.0 * TORSO_DAMPING * tm.inertia * profile.torso_wn - tm.damping, 0.0)
     torso = jnp.asarray(obs.torso, jnp.float32)
     torso_rate = jnp.asarray(obs.torso_rate, jnp.float32)
     tilt = jnp.asarray(obs.tilt, jnp.float32)
-    hold = tm.stiffness * torso - tm.topple * jnp.sin(tilt + torso)   # holds the current lean
-    tau = hold + kp * (lean_d - torso) - kd * torso_rate + noise
-    max_m = jnp.stack([profile.moment_sagittal_Nm, profile.moment_frontal_Nm])
-    tau = max_m * softsat(tau / max_m)
+    hold = pl.stiffness * torso - pl.topple * jnp.sin(tilt + torso)   # holds the current lean
+    tau = hold + pl.kp * (lean_d - torso) - pl.kd * torso_rate + noise
+    tau = pl.max_moment * softsat(tau / pl.max_moment)
 
-    # 6. heading: face the route ahead (a point beyond the lookahead)
+    # 6. heading: twist toward the planned heading, easing off as the robot already turns
     h = jnp.stack([jnp.cos(yaw), jnp.sin(yaw)])
-    carrot_h, _ = _reference(r, corners, s + lookahead + HEADING_LEAD)
-    hv = carrot_h - pos
-    hd = hv / _norm(hv)
-    err = jnp.arctan2(h[0] * hd[1] - h[1] * hd[0], jnp.sum(h * hd))
-    az = softsat(profile.yaw_gain * err - YAW_DAMPING * jnp.asarray(obs.yaw_rate, jnp.float32))
-    twist_target = -az * jnp.where(az > 0, ranges.yaw_left_deg, ranges.yaw_right_deg)
+    hd = pl.heading_dir
+    e = jnp.arctan2(h[0] * hd[1] - h[1] * hd[0], jnp.sum(h * hd))
+    az = softsat(profile.yaw_gain * e - YAW_DAMPING * jnp.asarray(obs.yaw_rate, jnp.float32))
+    twist_target = -az * jnp.where(az > 0, pl.yaw_ranges[0], pl.yaw_ranges[1])
     beta = 1.0 - jnp.exp(-dt / (TWIST_LAG_DELAY * profile.reaction_delay + TWIST_LAG_EXTRA))
     twist = rs.twist + beta * (twist_target - rs.twist)
 
-    new = RiderState(progress=s, lag=lag, noise=noise, twist=twist, intent=intent,
-                     target_speed=v_target, desired_lean=lean_d,
-                     room_s=rs.room_s, room=rs.room, route=rs.route, corners=rs.corners,
-                     seen_dist=seen, seen_origin=seen_origin, seen_dir=seen_dir)
+    new = rs._replace(lag=lag, noise=noise, twist=twist, intent=intent, desired_lean=lean_d)
     return new, RiderAction(torso_torque=tau, twist_deg=twist)
+
+
+def act(profile: RiderProfile, rs: RiderState, obs, course, key, dt,
+        max_speed=DEFAULT_MAX_SPEED, ranges: TesRanges | None = None, fresh=None):
+    """One control tick of the rider that plans on this very tick: :func:`plan` then :func:`tick`.
+
+    ``max_speed`` (m/s) is the node's max_speed the rider learned the lean scale under
+    (default the node's 1.0); ``ranges`` the TES ranges in use (default tes_ranges(profile)).
+    ``fresh``: :func:`plan`'s ``look`` (None: look every tick). The torso noise is drawn
+    from ``key``. The closed loop (pure_jax.sim) plans once per scan period instead.
+    """
+    rs, pl = plan(profile, rs, obs, course, max_speed, ranges, look=fresh)
+    k_noise, _ = jax.random.split(key)
+    return tick(profile, rs, pl, obs, jax.random.normal(k_noise, (2,)), dt)

@@ -122,7 +122,7 @@ TRAIT_MODEL = {
     "jitter": (0.40, -1.00, 0.30, 0.30, 4.0),           # Nm, OU torso torque noise SD (calibrated, was 2.0, -1.5, 0.4, 0.3, 12)
     "decel": (0.40, 0.30, 0.20, 0.15, 1.00),            # m/s^2 comfortable braking
     "lat_accel": (0.35, 0.30, 0.20, 0.15, 1.00),        # m/s^2 comfortable in turns
-    "torso_wn": (3.50, 0.30, 0.15, 3.00, 4.00),         # rad/s torso PD bandwidth (calibrated, was 5.0, cap 10 then 5)
+    "torso_wn": (3.50, 0.30, 0.15, 3.00, 3.50),         # rad/s torso PD bandwidth (calibrated, was 5.0, cap 10, then 5, then 4)
     "feedback_gain": (0.30, 0.00, 0.20, 0.10, 2.00),    # lean per unit velocity error (calibrated, was 0.75, lo 0.25)
     "yaw_gain": (2.50, 0.00, 0.20, 1.00, 6.00),         # |az| per rad of heading error (calibrated, was 0.3, hi 1)
 }
