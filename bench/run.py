@@ -41,7 +41,7 @@ def machine() -> str:
 
 def _inputs(batch: int, seed: int = 0):
     from optimise import trials
-    from pure_jax.rider import behaviour, profile as rider_profile
+    from pure_jax.rider import profile as rider_profile
     from pure_jax.world import course as world_course
     specs = [world_course.load_course(n) for n in world_course.STUDY_COURSES.values()]
     courses = world_course.stack_courses(specs)
@@ -94,11 +94,12 @@ def loop_flops_per_rider_second(cfg, params, inputs) -> float:
 
     XLA's cost analysis counts a loop body once, whatever its trip count, so the compiled
     rollout's figure is far too low. Here each piece is compiled without loops: one control
-    tick (vmapped) times the control rate, plus per scan (scan rate): the box selection, the
-    scan of one chunk of 8 boxes times the chunks scanned, and prepare_scan.
+    tick (vmapped) times the control rate, plus per scan period (scan rate): the rider's plan,
+    the box selection, the scan of one chunk of 8 boxes times the chunks scanned, and
+    prepare_scan.
     """
     from pure_jax import papf, sim
-    from pure_jax.rider import profile as rider_profile
+    from pure_jax.rider import behaviour, profile as rider_profile
     from pure_jax.world import scan as world_scan
     mode, prof, course, keys = jax.tree_util.tree_map(lambda x: x[:64], inputs)
     n = mode.shape[0]

@@ -52,10 +52,16 @@ class Weights(NamedTuple):
 #: mwcu's intrusion 0.8 / effort 0.6 tuned a weak front field (FB_coef 0.1) that cut
 #: held-out Ci by only 25 % (intrusion and effort 0.3: -42 % at Tc -8 %). mWCUs keep the
 #: larger time weight: responsiveness is what they asked for.
+#: Session 5 (README, "Tuning"), on the session 5 rider (shared control now costs less
+#: time at the defaults): mwcu at time 7 tuned a weak field (eta 2.9, FB_coef 0.11) 10 %
+#: faster than the defaults that cut held-out Ci by only 19 % (time 5: -38 % at -7 %);
+#: all at time 5 / intrusion 0.5 cut it by 16 %, at time 3 by 23 %, at time 3 with
+#: intrusion and effort 0.3 by 32 % (Tc +1.5 %). Every group now weighs intrusion and
+#: effort 0.3; mWCUs keep a slightly larger oscillation weight.
 GROUP_WEIGHTS = {
     "abu": Weights(ci=1.0, time=5.0, intrusion=0.3, oscillation=0.02, effort=0.3),
-    "mwcu": Weights(ci=1.0, time=7.0, intrusion=0.3, oscillation=0.03, effort=0.3),
-    "all": Weights(ci=1.0, time=5.0, intrusion=0.5, oscillation=0.02, effort=0.5),
+    "mwcu": Weights(ci=1.0, time=5.0, intrusion=0.3, oscillation=0.03, effort=0.3),
+    "all": Weights(ci=1.0, time=3.0, intrusion=0.3, oscillation=0.02, effort=0.3),
 }
 
 

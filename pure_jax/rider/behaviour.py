@@ -1,7 +1,10 @@
 """The rider as a driver: route following, braking, delay, noise, torso control.
 
 One rider, unbatched; ``jit``/``vmap``-able; smooth where it is natural (soft mins, soft
-saturations) and finite always. Per control tick :func:`act`:
+saturations) and finite always. Steps 1-3 and the heading point of step 6 are the rider's
+decisions, :func:`plan`, made once per scan period in the closed loop (20 Hz, from what the
+rider sees at its start); steps 4-6 act on the plan every control tick, :func:`tick`.
+:func:`act` is both on one tick.
 
 1. **Progress** along the route polyline: the nearest point of the part of the route
    between the last progress ``s`` and ``s + PROGRESS_WINDOW`` (monotone by construction;
@@ -56,8 +59,9 @@ saturations) and finite always. Per control tick :func:`act`:
    dynamics.plane): a positive torso torque pushes the lean (pitch forward, roll left)
    positive; seat moment = k lean + c lean_rate - torque.
 6. **Heading**: the rider twists to face the route ahead, decisively, before and through
-   turns: a heading point on the rounded route at ``s + lookahead + 0.5 m`` (beyond the lookahead, so the
-   twist starts before the corner); with ``e`` the angle from the heading to it,
+   turns: a heading point on the rounded route at ``s + 0.15 m + preview max(|v|, v_target) +
+   0.5 m`` (beyond the lookahead at the speed the rider means to ride, so the twist starts
+   before the corner and does not fade where the node slows the robot); with ``e`` the angle from the heading to it,
    ``az = softsat(yaw_gain * e - 0.6 s * yaw_rate)`` (the rate term: the rider eases the
    twist as the robot already turns, which damps the yaw loop), twist_deg = -az * (yaw
    range of that side), first-order lag ``0.5 reaction_delay + 0.1`` s. Positive twist =
@@ -79,11 +83,20 @@ published study's findings (targets.md; docs/calibration.md has the table and th
   rounded route (was the pursuit direction ``d``: it anticipates turns), ``YAW_DAMPING`` = 0.6 s (without
   it the faster yaw loop rings at ~3 rad/s and shakes the robot sideways), and
   ``v_align`` (``ALIGN_COS`` = 0: slow while the heading is off ``d``).
+- Session 5 (findings 2 and 4; docs/calibration.md "Session 5"): the heading point's
+  lookahead uses ``max(|v|, v_target)`` (was ``|v|``: where shared control slowed the robot at
+  a corner the point collapsed onto it and the robot stopped turning; Tc +13.6 % -> +11.3 %),
+  ``ANTICIPATION_EXTRA`` 0.6 -> 0.7 s (most no-SC touches on the narrow S-turn were on the
+  corners' outer walls: the rider turned in late; no-SC Ci 5.2 -> 3.4), and the torso bandwidth
+  cap 4.0 -> 3.5 rad/s (profile.TRAIT_MODEL: one heavy, strong, quick rider's lean loop weaved
+  with the node's lateral cascade, SC Ci 15-20 on every course). Planning at 20 Hz instead of
+  every tick moved no-SC Ci 4.9 -> 5.2 on its own.
 - Lateral precision (finding 4, no-SC Ci; session 2): pure pursuit of a carrot on the
   polyline was replaced by the tangent of a rounded route plus a sideways correction
   (step 2). Pursuit with a 0.5 m carrot cut every 90 degree corner by ~0.2 m and wove
   after it (no-SC Ci ~21 per trial). ``LATERAL_GAIN`` 0.5 /s (1.2: weaves, Ci ~15; 0.3:
-  drifts), ``ANTICIPATION_EXTRA`` 0.3 -> 0.6 s (0 s: Ci x2; 1.0 s: overshoots and stalls),
+  drifts), ``ANTICIPATION_EXTRA`` 0.3 -> 0.6 s (0 s: Ci x2; 1.0 s: overshoots and stalls; 0.7 s
+  since session 5),
   corner cut from the room (``CORNER_MARGIN`` 0.12 m, at most ``CORNER_CUT_MAX`` 0.08 m:
   wider arcs in the wide courses were taken faster and overshot to the outer wall).
   Torso ``jitter`` base 2.0 -> 0.4 Nm, capacity exponent -1.5 -> -1.0, spread 0.4 -> 0.3,
