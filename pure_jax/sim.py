@@ -319,7 +319,8 @@ class _Boxes(NamedTuple):
 
 
 def _idle_collisions(cs, dt):
-    """:func:`collisions.update_collisions` of boxes out of reach (depth 0): the same arithmetic."""
+    """:func:`collisions.update_collisions` of boxes out of reach (depth 0) over ``dt`` s: the
+    same arithmetic in one step (a box's clear time is monotone while it is out of reach)."""
     started = cs.klass > collisions.NONE
     clear_time = jnp.where(started, cs.clear_time + dt, 0.0)
     closed = cs.closed | (started & (clear_time >= collisions.T_SEPARATE))
@@ -352,7 +353,7 @@ def _control_tick(cfg: SimConfig, params, mode, temperature, profile, course, g,
         new_sub, failed_now = None, coll.failed
     else:
         new_sub = collisions.update_from_terms(sub, depth, v_in, fn, dt)
-        coll = _idle_collisions(s.coll, dt)
+        coll = s.coll   # the boxes out of reach advance once per period (_scan_period)
         failed_now = new_sub.failed
     t = s.t + dt
 
@@ -429,10 +430,15 @@ def _scan_period(cfg: SimConfig, params, mode, temperature, profile, course, tes
     draws = jax.random.normal(k_rider, (cfg.scan_every, 2), jnp.float32)
     tick = functools.partial(_control_tick, cfg, params, mode, temperature, profile, course, g, boxes, features,
                              tes, body, plan)
+    ticks_before = s.acc.active_ticks
     (s, sub), _ = jax.lax.scan(lambda c, z: (tick(c, z), None), (s, sub), draws, unroll=_UNROLL_TICKS)
     if sub is not None:
-        coll = s.coll._replace(failed=sub.failed,
-                               **{f: getattr(s.coll, f).at[cidx].set(getattr(sub, f)) for f in _PER_BOX})
+        # the boxes out of reach, over the period's active ticks at once (no contact can start
+        # on them: the clock of an episode that ended runs on; the period's contact boxes
+        # then take their own state back)
+        idle = _idle_collisions(s.coll, (s.acc.active_ticks - ticks_before) * cfg.dt)
+        coll = idle._replace(failed=sub.failed,
+                             **{f: getattr(idle, f).at[cidx].set(getattr(sub, f)) for f in _PER_BOX})
         s = s._replace(coll=coll)
     return s
 
