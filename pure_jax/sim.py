@@ -436,7 +436,8 @@ def _scan_period(cfg: SimConfig, params, mode, temperature, profile, course, tes
         # the boxes out of reach, over the period's active ticks at once (no contact can start
         # on them: the clock of an episode that ended runs on; the period's contact boxes
         # then take their own state back)
-        idle = _idle_collisions(s.coll, (s.acc.active_ticks - ticks_before) * cfg.dt)
+        span = ((s.acc.active_ticks - ticks_before) * cfg.dt).astype(s.coll.clear_time.dtype)
+        idle = _idle_collisions(s.coll, span)
         coll = idle._replace(failed=sub.failed,
                              **{f: getattr(idle, f).at[cidx].set(getattr(sub, f)) for f in _PER_BOX})
         s = s._replace(coll=coll)
