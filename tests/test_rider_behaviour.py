@@ -239,3 +239,26 @@ def test_torque_bounded_and_finite_for_random_observations():
     for leaf in jax.tree.leaves(g):
         if jnp.issubdtype(leaf.dtype, jnp.floating):
             assert np.all(np.isfinite(np.asarray(leaf)))
+
+
+def test_heading_point_lies_where_the_rider_means_to_ride_not_where_the_node_slowed_them():
+    """Slowed to 0.1 m/s on the approach to a left turn (as shared control slows a robot that
+    nears a wall), the rider still places the heading point by the speed they mean to ride
+    (behaviour step 6), so the robot keeps turning into the corner instead of facing the
+    straight it is about to leave."""
+    from pure_jax.rider import behaviour as B
+    course = make_course([[0, 0], [3, 0], [3, 3]])
+    p = make_profile()
+    rs = init_rider(p, course)._replace(progress=jnp.float32(1.9))
+    new, pl = B.plan(p, rs, obs_at(jnp.array([1.9, 0.0], jnp.float32), jnp.array([0.1, 0.0], jnp.float32)), course)
+    v_target = float(new.target_speed)
+    assert 0.6 < v_target <= float(p.preferred_speed) + 1e-6   # nothing near limits the rider yet
+    # no boxes: the corner is cut by CORNER_CUT_MAX = 0.08 m, an arc of radius and tangent
+    # length 0.08 / (sec 45 deg - 1) = 0.1931 m, so it ends at s = 3.1931 on the leg x = 3
+    arc_half = B.CORNER_CUT_MAX / (np.sqrt(2.0) - 1.0)
+    s_h = 1.9 + B.CARROT_MIN + float(p.preview) * v_target + B.HEADING_LEAD
+    assert s_h > 3.0 + arc_half
+    want = np.array([3.0 - 1.9, s_h - 3.0])
+    np.testing.assert_allclose(np.asarray(pl.heading_dir), want / np.linalg.norm(want), atol=1e-5)
+    # placed by the robot's own 0.1 m/s the point would lie on the straight, dead ahead
+    assert 1.9 + B.CARROT_MIN + float(p.preview) * 0.1 + B.HEADING_LEAD < 3.0 - arc_half
