@@ -5,8 +5,8 @@
 Runs the reduced closed loop once to compile and once under ``jax.profiler`` (a Perfetto
 trace, read back here), then attributes every kernel's time to the innermost Python
 function of its HLO instruction's stack frame (XLA keeps JAX's source locations in the
-compiled module). Prints the share of each function, the scan's ray casting, the
-controller and the rider first. ``--sweep 1024,2048,4096`` instead prints throughput
+compiled module). Prints the ``--top`` functions by their share of the attributed kernel
+time, and how much of it is loops' own overhead. ``--sweep 1024,2048,4096`` instead prints throughput
 against batch size (compile apart, as ``pure-jax bench``).
 
 Shares are of kernel time on the devices; a loaded machine stretches them alike.
@@ -70,19 +70,10 @@ def _kernel_times(trace_dir: str) -> collections.Counter:
     return times
 
 
-def _loop(batch: int, seconds: float):
-    import jax
-    from bench.run import _inputs
-    from pure_jax import params as P, shard, sim
-    cfg = sim.SimConfig(max_seconds=seconds, early_exit=False)
-    params = P.controller_params()
-    inputs = shard.shard_batch(_inputs(batch))
-    return jax.jit(lambda *a: sim.batched_rollout(cfg, params, *a)), inputs
-
-
 def profile(batch: int, seconds: float, top: int) -> None:
     import jax
-    fn, inputs = _loop(batch, seconds)
+    from bench.run import loop_program
+    _, _, fn, inputs = loop_program("reduced", batch, seconds)
     where = _frames(fn.lower(*inputs).compile().as_text())
     jax.block_until_ready(fn(*inputs))
     with tempfile.TemporaryDirectory() as d:

@@ -64,12 +64,18 @@ def _time(fn, *args, repeats: int = 1):
     return first, best, out
 
 
-def closed_loop(backend: str, batch: int, seconds: float, n_beams: int = 360) -> dict:
+def loop_program(backend: str, batch: int, seconds: float, n_beams: int = 360):
+    """The benchmarked closed loop: (cfg, params, jitted batched rollout, sharded inputs), fixed
+    length (no early exit), the node's defaults, ``batch`` trials of the study's courses."""
     from pure_jax import params as P, shard, sim
     cfg = sim.SimConfig(backend=backend, max_seconds=seconds, early_exit=False, n_beams=n_beams)
-    inputs = shard.shard_batch(_inputs(batch))
     params = P.controller_params()
-    fn = jax.jit(lambda *a: sim.batched_rollout(cfg, params, *a))
+    inputs = shard.shard_batch(_inputs(batch))
+    return cfg, params, jax.jit(lambda *a: sim.batched_rollout(cfg, params, *a)), inputs
+
+
+def closed_loop(backend: str, batch: int, seconds: float, n_beams: int = 360) -> dict:
+    cfg, params, fn, inputs = loop_program(backend, batch, seconds, n_beams)
     first, best, _ = _time(fn, *inputs)
     flops = None
     try:
