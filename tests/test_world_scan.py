@@ -146,3 +146,31 @@ def test_scan_gradient_is_finite():
     c = to_course(load_course("zz_wide"), 80, 12)
     g = jax.jit(jax.grad(lambda p: jnp.sum(scan(c, p, ANGLES))))(jnp.array([0.3, 0.05, 0.2]))
     assert np.all(np.isfinite(np.asarray(g))) and np.any(np.asarray(g) != 0)
+
+
+def test_scan_pose_derivative_by_hand():
+    """A wall face at x = 1 seen from the origin: beam a reads t = 1 / cos(yaw + a), so
+    dt/dx = -1 / cos a, dt/dy = 0 and dt/dyaw = sin a / cos^2 a (yaw = 0); the closed-form
+    derivative gives these, the boxes' other faces and the beams that miss give 0."""
+    import dataclasses
+    spec = load_course("training")
+    wall = np.array([[1.5, 0.0, 1.0, 4.0, 0.0]])          # faces at x = 1 and 2, y in [-2, 2]
+    spec = dataclasses.replace(spec, boxes=wall)
+    c = to_course(spec, 8, 8)
+    a = np.asarray(ANGLES, np.float64)
+    jac = np.asarray(jax.jit(jax.jacfwd(lambda p: scan(c, p, ANGLES)))(jnp.zeros(3)))   # (N, 3)
+    ahead = np.abs(a) < math.atan(2.0) - 0.01          # beams that hit the face at x = 1
+    np.testing.assert_allclose(jac[ahead, 0], -1.0 / np.cos(a[ahead]), rtol=1e-5)
+    np.testing.assert_allclose(jac[ahead, 1], 0.0, atol=1e-6)
+    np.testing.assert_allclose(jac[ahead, 2], np.sin(a[ahead]) / np.cos(a[ahead]) ** 2, rtol=1e-5, atol=1e-6)
+    behind = np.abs(a) > math.pi / 2                   # these miss: no derivative
+    assert np.all(jac[behind] == 0)
+    # the same as differentiating the slab arithmetic itself, on a real course
+    from pure_jax.world import scan as world_scan
+    cz = to_course(load_course("zz_narrow"), 80, 12)
+    pose, dp = jnp.array([1.2, 0.4, 0.7]), jnp.array([0.3, -0.8, 0.5])
+    plain = lambda p: world_scan._scan_arrays(p, cz.box_center, cz.box_half, cz.box_yaw, cz.box_mask, ANGLES)[0]
+    r0, t0 = jax.jvp(plain, (pose,), (dp,))
+    r1, t1 = jax.jvp(lambda p: scan(cz, p, ANGLES), (pose,), (dp,))
+    np.testing.assert_array_equal(np.asarray(r0), np.asarray(r1))
+    np.testing.assert_allclose(np.asarray(t1), np.asarray(t0), rtol=1e-5, atol=1e-5)

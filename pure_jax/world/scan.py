@@ -64,14 +64,15 @@ def _box_frames(course, origin):
     return cb, sb, cb * rel[:, 0] + sb * rel[:, 1], -sb * rel[:, 0] + cb * rel[:, 1]
 
 
-def _slab(dx, dy, cb, sb, ox, oy, hx, hy, mask, miss=jnp.inf):
+def _slab(dx, dy, cb, sb, ox, oy, hx, hy, mask, miss=jnp.inf, face=False):
     """Entry distance of rays (dx, dy) into boxes (origin ox, oy in the box frame), ``miss`` on a miss.
 
     The slab method with one division: with s the sign and a the size of the direction in the
     box frame, the x slab is entered at nx / ax and left at fx / ax (nx = -hx - s ox,
     fx = hx - s ox), likewise y; the ray hits when both exits lie ahead and each entry comes
     before the other slab's exit, compared cross-multiplied (a > 0), and the hit distance is
-    the later entry, divided out once at the end.
+    the later entry, divided out once at the end. With ``face``, also whether the entry is
+    through an x face (the later entry is the x slab's).
     """
     lx = dx * cb + dy * sb
     ly = -dx * sb + dy * cb
@@ -84,22 +85,23 @@ def _slab(dx, dy, cb, sb, ox, oy, hx, hy, mask, miss=jnp.inf):
     later_x = nx * ay >= ny * ax
     hit = (nx * ay <= fy * ax) & (ny * ax <= fx * ay) & (fx >= 0) & (fy >= 0) & mask
     t = jnp.maximum(jnp.where(later_x, nx, ny), 0.0) / jnp.where(later_x, ax, ay)
-    return jnp.where(hit, t, miss)
+    t = jnp.where(hit, t, miss)
+    return (t, later_x) if face else t
+
+
+def _chunked(nb, arrays_fills):
+    """Pads each (B,) array to whole chunks of _CHUNK boxes and reshapes it (chunks, _CHUNK)."""
+    nc = -(-nb // _CHUNK)
+    pad = nc * _CHUNK - nb
+    return nc, [jnp.concatenate([x, jnp.full((pad,), fill, x.dtype)]).reshape(nc, _CHUNK) for x, fill in arrays_fills]
 
 
 def _stream_min(dx, dy, cb, sb, ox, oy, hx, hy, mask):
     """min over boxes of the slab distance (MAX_RANGE on a miss), streaming: a loop over chunks
     of _CHUNK boxes, each chunk one fused elementwise pass over the beams. (An all-pairs (N, B)
     array and a reduce is several times slower on CPU: XLA materialises the array.)"""
-    nb = cb.shape[0]
-    nc = -(-nb // _CHUNK)
-    pad = nc * _CHUNK - nb
-
-    def chunks(x, fill):
-        return jnp.concatenate([x, jnp.full((pad,), fill, x.dtype)]).reshape(nc, _CHUNK)
-
-    cb, sb, ox, oy = chunks(cb, 1.0), chunks(sb, 0.0), chunks(ox, 0.0), chunks(oy, 0.0)
-    hx, hy, mask = chunks(hx, 0.0), chunks(hy, 0.0), chunks(mask, False)
+    nc, (cb, sb, ox, oy, hx, hy, mask) = _chunked(cb.shape[0], [
+        (cb, 1.0), (sb, 0.0), (ox, 0.0), (oy, 0.0), (hx, 0.0), (hy, 0.0), (mask, False)])
 
     def body(i, acc):
         for j in range(_CHUNK):
@@ -110,18 +112,82 @@ def _stream_min(dx, dy, cb, sb, ox, oy, hx, hy, mask):
     return jax.lax.fori_loop(0, nc, body, jnp.full(dx.shape, MAX_RANGE, jnp.float32))
 
 
+def _stream_min_normal(dx, dy, cb, sb, ox, oy, hx, hy, mask):
+    """:func:`_stream_min` that also keeps, per beam, the world-frame normal axis of the face
+    the nearest hit enters (the box's x axis (cb, sb) or y axis (-sb, cb)): (t, nx, ny).
+    The pose derivative of a range needs that face (:func:`_scan_pose_jvp`)."""
+    nc, (cb, sb, ox, oy, hx, hy, mask) = _chunked(cb.shape[0], [
+        (cb, 1.0), (sb, 0.0), (ox, 0.0), (oy, 0.0), (hx, 0.0), (hy, 0.0), (mask, False)])
+
+    def body(i, acc):
+        t, nx, ny = acc
+        for j in range(_CHUNK):
+            c, s = cb[i, j], sb[i, j]
+            tj, later_x = _slab(dx, dy, c, s, ox[i, j], oy[i, j], hx[i, j], hy[i, j], mask[i, j], MAX_RANGE,
+                                face=True)
+            better = tj < t
+            t = jnp.where(better, tj, t)
+            nx = jnp.where(better, jnp.where(later_x, c, -s), nx)
+            ny = jnp.where(better, jnp.where(later_x, s, c), ny)
+        return t, nx, ny
+
+    full = lambda v: jnp.full(dx.shape, v, jnp.float32)
+    return jax.lax.fori_loop(0, nc, body, (full(MAX_RANGE), full(1.0), full(0.0)))
+
+
 def _dirs(pose, angles):
-    a = pose[2] + jnp.asarray(angles, jnp.float32)
-    return jnp.cos(a), jnp.sin(a)
+    """World-frame beam directions (cos, sin of yaw + angle) by the angle-sum rule: the beams'
+    own cos and sin do not depend on the pose (XLA folds them), so a scan costs two
+    multiply-adds per beam here instead of a cos and a sin."""
+    angles = jnp.asarray(angles, jnp.float32)
+    ca, sa = jnp.cos(angles), jnp.sin(angles)
+    cy, sy = jnp.cos(pose[2]), jnp.sin(pose[2])
+    return cy * ca - sy * sa, sy * ca + cy * sa
+
+
+def _scan_arrays(pose, center, half, yaw, mask, angles, normal=False):
+    dx, dy = _dirs(pose, angles)
+    cb, sb = jnp.cos(yaw), jnp.sin(yaw)
+    rel = pose[None, :2] - center
+    ox, oy = cb * rel[:, 0] + sb * rel[:, 1], -sb * rel[:, 0] + cb * rel[:, 1]
+    stream = _stream_min_normal if normal else _stream_min
+    return stream(dx, dy, cb, sb, ox, oy, half[:, 0], half[:, 1], mask), (dx, dy)
+
+
+@jax.custom_jvp
+def _scan_pose(pose, center, half, yaw, mask, angles):
+    return _scan_arrays(pose, center, half, yaw, mask, angles)[0]
+
+
+@_scan_pose.defjvp
+def _scan_pose_jvp(primals, tangents):
+    """The ranges' derivative with respect to the pose, in closed form from the face each beam
+    enters: with the hit h = p + t d on a face of normal axis n (world), n . h is fixed, so
+    dt = -(n . dp + t (n . d_perp) dyaw) / (n . d), d_perp = (-d_y, d_x). Beams that miss (or
+    read from inside a box, t = 0) have no derivative. The same values as differentiating the
+    slab arithmetic (tests/test_world_scan.py), at the cost of one scan that keeps the faces
+    whatever the number of tangents (forward mode over 5 parameters carried 5 scans' worth).
+    The boxes and beam angles are constants here: their tangents are not used (scan stops them)."""
+    dpose = tangents[0]
+    (t, nx, ny), (dx, dy) = _scan_arrays(*primals, normal=True)
+    nd = nx * dx + ny * dy
+    live = (t > 0) & (t < MAX_RANGE) & (jnp.abs(nd) > _TINY)
+    inv = jnp.where(live, 1.0 / jnp.where(live, nd, 1.0), 0.0)
+    n_perp = ny * dx - nx * dy               # n . d_perp
+    dt = -(nx * dpose[0] + ny * dpose[1] + t * n_perp * dpose[2]) * inv
+    return t, dt.astype(t.dtype)
 
 
 def scan(course, pose, angles):
     """Ranges (N,) from the robot at ``pose`` (x, y, yaw) along beam ``angles`` (N,, robot frame):
-    the exact distance to the nearest box, ``MAX_RANGE`` where nothing lies within it."""
+    the exact distance to the nearest box, ``MAX_RANGE`` where nothing lies within it.
+
+    Differentiable in ``pose`` (a closed-form derivative, :func:`_scan_pose_jvp`); the course
+    and the beam angles are held constant (no derivative with respect to the boxes)."""
     pose = jnp.asarray(pose, jnp.float32)
-    dx, dy = _dirs(pose, angles)
-    cb, sb, ox, oy = _box_frames(course, pose[:2])
-    return _stream_min(dx, dy, cb, sb, ox, oy, course.box_half[:, 0], course.box_half[:, 1], course.box_mask)
+    sg = jax.lax.stop_gradient
+    return _scan_pose(pose, sg(course.box_center), sg(course.box_half), sg(course.box_yaw), sg(course.box_mask),
+                      sg(jnp.asarray(angles, jnp.float32)))
 
 
 def scan_local(course, pose, angles, k: int):
