@@ -182,7 +182,8 @@ def gradient_ratio(batch: int = 128, seconds: float = 2.0) -> dict:
     from optimise import objective, tune
     from pure_jax import params as P, sim
     names = P.DEFAULT_TUNED
-    cfg = sim.SimConfig(max_seconds=seconds, early_exit=False)
+    # the tuner's gradient loop: fixed length, the smooth controller alone (tune.Problem.smooth_cfg)
+    cfg = sim.SimConfig(max_seconds=seconds, early_exit=False, smooth_only=True)
     cfg_rev = dataclasses.replace(cfg, remat=True)
     cfg_exact = sim.SimConfig(max_seconds=seconds)
     mode, prof, courses, keys = _inputs(batch)

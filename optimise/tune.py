@@ -128,6 +128,8 @@ class Problem:
                  heldout_profiles=None):
         self.cfg, self.names, self.base, self.w, self.seed = cfg, tuple(names), dict(base), weights, seed
         self.sim_cfg = sim.SimConfig(max_seconds=cfg.max_seconds)
+        # the gradient steps run the smooth controller alone: the schedule never reaches T = 0
+        self.smooth_cfg = dataclasses.replace(self.sim_cfg, smooth_only=True)
         self.profiles = profiles
         self.n_riders = int(np.shape(profiles.weight_kg)[0])
         self.train_specs = _course_specs(cfg.train_courses)
@@ -181,10 +183,12 @@ class Problem:
     def smooth_value_and_grad(self, z, step: int, temperature: float):
         """(smooth objective, its gradient in z, exact objective of the same rollouts, mean Ci)
         on the step's trials, whichever process holds them."""
+        if not temperature > 0:
+            raise ValueError(f"the smooth objective needs a temperature > 0, got {temperature}")
         table = self.local(self.step_table(step))
         d = len(self.names)
         if len(table.rider):
-            parts = _smooth_vg(self.sim_cfg, self.names, _freeze(self.base), self.w, jnp.asarray(z),
+            parts = _smooth_vg(self.smooth_cfg, self.names, _freeze(self.base), self.w, jnp.asarray(z),
                                *self._inputs(step, table), jnp.float32(temperature))
             parts = np.concatenate([np.ravel(np.asarray(x, np.float64)) for x in parts] + [[len(table.rider)]])
         else:   # more processes than trials: this one adds nothing

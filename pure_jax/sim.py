@@ -65,6 +65,7 @@ class SimConfig:
     cull_boxes: int = 56           # boxes the scan tests per scan period (0: every box); see _scan_boxes
     contact_boxes: int = 8         # boxes the contacts and collisions test per scan period (0: every box)
     remat: bool = False            # jax.checkpoint each scan period: reverse mode stores only the period carries
+    smooth_only: bool = False      # a traced temperature runs the smooth controller alone (it must be > 0)
 
     @property
     def dt(self) -> float:
@@ -340,7 +341,8 @@ def _control_tick(cfg: SimConfig, params, mode, temperature, profile, course, g,
     obs = backend.observe(s.phys)
     rider_state, action = behaviour.tick(profile, s.rider, plan, obs, draw, dt)
     usr = mapping.lean_to_command(params.max_speed, params.ball_radius, tes, obs, action.twist_deg)
-    ctrl, out = papf.tick_prepared(params, s.ctrl, features, usr, obs.vel_robot, mode, False, temperature)
+    ctrl, out = papf.tick_prepared(params, s.ctrl, features, usr, obs.vel_robot, mode, False, temperature,
+                                   cfg.smooth_only)
     phys = backend.step(s.phys, _command_from_controller(out.vel_cmd, params), action.torso_torque, s.force, body)
     new_obs = backend.observe(phys)
     # One box distance per tick, at the new state: the collisions, the penalty, the clearance
@@ -413,7 +415,8 @@ def _scan_period(cfg: SimConfig, params, mode, temperature, profile, course, tes
     ranges = world_scan.scan(scan_course, pose3, angles)
     if cfg.scan_sigma > 0 or cfg.scan_dropout > 0:
         ranges = world_scan.add_noise(k_noise, ranges, cfg.scan_sigma, cfg.scan_dropout)
-    features = papf.prepare_scan(params, ranges, angles)
+    # the smooth controller's scan-only terms too, once per period (at the ticks' temperature)
+    features = papf.prepare_scan(params, ranges, angles, temperature)
     s = s._replace(ranges=ranges.astype(s.ranges.dtype), key=key)
     if 0 < cfg.contact_boxes < nb:
         cidx, _ = _contact_boxes(cfg, g, course, pose.pos, speed)

@@ -468,3 +468,39 @@ def test_lean_exact_path_equals_beam_by_beam():
     lean, direct = jax.jit(jax.vmap(both))(st, r, a, usr, odom)
     for x, y in zip(jax.tree.leaves(lean), jax.tree.leaves(direct)):
         np.testing.assert_allclose(np.asarray(x), np.asarray(y), rtol=1e-6, atol=1e-6)
+
+
+def test_smooth_terms_once_per_scan_and_smooth_only_equal_the_per_tick_form():
+    """prepare_scan(..., temperature) computes the smooth form's scan-only terms once; the
+    ticks from it equal the ticks that compute them themselves, at a static and a traced
+    temperature, and ``smooth_only`` (a traced T > 0, smooth branch alone) equals the
+    select-both form, values and gradients."""
+    n = 64
+    r, a, usr, odom = random_scans(jax.random.PRNGKey(7), n)
+    st = ControllerState(jnp.ones((n, 2)))
+    T = jnp.float32(0.03)
+
+    def outs(s, r, a, u, o):
+        per_tick = tick_prepared(P, s, prepare_scan(P, r, a), u, o, 3, False, 0.03)
+        per_scan = tick_prepared(P, s, prepare_scan(P, r, a, 0.03), u, o, 3, False, 0.03)
+        traced = tick_prepared(P, s, prepare_scan(P, r, a, T), u, o, 3, False, T)
+        alone = tick_prepared(P, s, prepare_scan(P, r, a, T), u, o, 3, False, T, smooth_only=True)
+        return per_tick, per_scan, traced, alone
+
+    per_tick, per_scan, traced, alone = jax.jit(jax.vmap(outs))(st, r, a, usr, odom)
+    for x, y, z, w in zip(*(jax.tree.leaves(o) for o in (per_tick, per_scan, traced, alone))):
+        np.testing.assert_allclose(np.asarray(y), np.asarray(x), rtol=1e-6, atol=1e-6)
+        np.testing.assert_allclose(np.asarray(z), np.asarray(x), rtol=1e-6, atol=1e-6)
+        np.testing.assert_allclose(np.asarray(w), np.asarray(x), rtol=1e-6, atol=1e-6)
+
+    near = jax.random.uniform(jax.random.PRNGKey(8), (n, a.shape[1]), minval=0.4, maxval=1.5)  # forces act
+
+    def loss(eta, smooth_only):
+        p = P._replace(eta=eta)
+        f = lambda s, r, a, u, o: tick_prepared(p, s, prepare_scan(p, r, a, T), u, o, 3, False, T, smooth_only)[1]
+        return jnp.sum(jax.vmap(f)(st, near, a, usr, odom).vel_cmd)
+
+    g_both = jax.jit(jax.grad(lambda e: loss(e, False)))(jnp.float32(5.0))
+    g_alone = jax.jit(jax.grad(lambda e: loss(e, True)))(jnp.float32(5.0))
+    np.testing.assert_allclose(float(g_alone), float(g_both), rtol=1e-5)
+    assert float(g_both) != 0.0

@@ -122,6 +122,18 @@ class ScanFeatures(NamedTuple):
     spin_d_ccw: Array  # () smallest counter-clockwise sample (7.0 if none)
     crit_d: Array     # () the critical point's padded range (7.0 if none; may be -inf)
     crit_a: Array     # () its angle (0 if none)
+    soft: Any = None  # SoftFeatures at the scan's temperature, or None (computed per tick then)
+
+
+class SoftFeatures(NamedTuple):
+    """The smooth form's per-beam terms that depend only on the scan (and the temperature):
+    computed once per scan update (:func:`prepare_scan` with a temperature) instead of in
+    every control tick; the same arithmetic as :func:`_strip_sums_beams` computes per tick."""
+
+    r_pad: Array      # (N,) softly padded range
+    inv_r_pad: Array  # (N,) 1 / r_pad, capped
+    in_fb: Array      # (N,) soft |ry| <= 0.15
+    in_lr: Array      # (N,) soft |rx| <= 0.5
 
 
 def init_state() -> ControllerState:
@@ -213,13 +225,16 @@ def _pad(params, r, rx, ry, c, relax=None):
 
 # --------------------------------------------------------------------------- the scan
 
-def prepare_scan(params, ranges, angles) -> ScanFeatures:
+def prepare_scan(params, ranges, angles, temperature=None) -> ScanFeatures:
     """Everything of one tick that depends only on the scan (onboard.md steps 2-3, spin, alarm).
 
     Args:
       params: :class:`pure_jax.params.ControllerParams` (only ``dist_thre_padding`` is read).
       ranges: (N,) m, raw; NaN, +-inf, 0 and negative values allowed.
       angles: (N,) rad, robot frame.
+      temperature: None, or the temperature the ticks of this scan will run at (a Python
+        number or traced): then the smooth form's scan-only terms are computed here once
+        (``soft``), not in every tick. A tick must then be given the same temperature.
     """
     ranges = _f(ranges)
     angles = _f(angles)
@@ -262,10 +277,21 @@ def prepare_scan(params, ranges, angles) -> ScanFeatures:
     crit_d = jnp.where(has, cand[i], NO_POINT)
     crit_a = jnp.where(has, jax.lax.stop_gradient(angles)[i], 0.0)
 
-    return ScanFeatures(c=c, s=s, r=r, rx=rx, ry=ry, valid=valid, r_pad=r_pad, inv_r_pad=inv_r_pad,
+    feat = ScanFeatures(c=c, s=s, r=r, rx=rx, ry=ry, valid=valid, r_pad=r_pad, inv_r_pad=inv_r_pad,
                         c_fb=c_fb, s_lr=s_lr,
                         fb_strip=fb_strip, lr_strip=lr_strip, empty=empty,
                         spin_d_cw=spin_d_cw, spin_d_ccw=spin_d_ccw, crit_d=crit_d, crit_a=crit_a)
+    static = _static_temperature(temperature)
+    if temperature is None or (static is not None and static <= 0.0):
+        return feat
+    t = _f(static) if static is not None else jnp.where(_f(temperature) > 0, _f(temperature), 1.0)
+    return feat._replace(soft=_soft_features(params, feat, _Relax(t)))
+
+
+def _soft_features(params, feat, relax) -> SoftFeatures:
+    r_pad = _pad(params, feat.r, feat.rx, feat.ry, feat.c, relax)
+    return SoftFeatures(r_pad=r_pad, inv_r_pad=_safe_inv(r_pad), in_fb=relax.band(feat.ry, FB_STRIP, 1.0),
+                        in_lr=relax.band(feat.rx, LR_STRIP, 1.0))
 
 
 # --------------------------------------------------------------------------- one tick
@@ -302,19 +328,23 @@ def _alarm(params, feat, ux, uy, M):
 
 
 def tick_prepared(params, state: ControllerState, features: ScanFeatures, usr, odom, mode,
-                  override=False, temperature=0.0):
+                  override=False, temperature=0.0, smooth_only=False):
     """One control tick from a prepared scan; see :func:`tick`.
 
     A Python-number temperature traces one form only (exact at 0, smooth above). A traced
     temperature traces both and selects with ``jnp.where(T > 0, smooth, exact)``: the exact
     branch is the very computation of the static ``T == 0`` path, and the smooth one runs
-    at a safe temperature (1) when unused, so gradients at ``T == 0`` are finite.
+    at a safe temperature (1) when unused, so gradients at ``T == 0`` are finite. With
+    ``smooth_only`` a traced temperature traces the smooth form alone (it must then be > 0:
+    a tuner's schedule that never reaches the exact form), at about half the cost.
     """
     static = _static_temperature(temperature)
     if static is not None:
         relax = _Relax(None if static <= 0.0 else static)
         return _tick(params, state, features, usr, odom, mode, override, relax)
     t = _f(temperature)
+    if smooth_only:
+        return _tick(params, state, features, usr, odom, mode, override, _Relax(t))
     on = t > 0
     hard = _tick(params, state, features, usr, odom, mode, override, _Relax(None))
     soft = _tick(params, state, features, usr, odom, mode, override, _Relax(jnp.where(on, t, 1.0)))
@@ -323,17 +353,18 @@ def tick_prepared(params, state: ControllerState, features: ScanFeatures, usr, o
 
 def _strip_sums_beams(params, feat, thr, ux, uy, M, relax):
     """Beam by beam (hard or smooth): (sum_x c d^2, nx, sum_y s d^2, ny) over the gated beams."""
+    soft = feat.soft if relax.kind == "soft" else None
+    if soft is None:
+        soft = _soft_features(params, feat, relax) if relax.kind == "soft" else None
     if relax.kind == "hard":
         r_pad, inv_r = feat.r_pad, feat.inv_r_pad
+        in_fb, in_lr = feat.fb_strip.astype(r_pad.dtype), feat.lr_strip.astype(r_pad.dtype)
     else:
-        r_pad = _pad(params, feat.r, feat.rx, feat.ry, feat.c, relax)
-        inv_r = _safe_inv(r_pad)
+        r_pad, inv_r, in_fb, in_lr = soft
     valid = feat.valid.astype(r_pad.dtype)
     part = valid * relax.gate(r_pad <= thr, thr - r_pad, 1.0)
     d = inv_r - 1.0 / thr
     d2 = d * d
-    in_fb = relax._select(lambda: relax.band(feat.ry, FB_STRIP, 1.0), lambda: feat.fb_strip.astype(d2.dtype))
-    in_lr = relax._select(lambda: relax.band(feat.rx, LR_STRIP, 1.0), lambda: feat.lr_strip.astype(d2.dtype))
     cux = feat.c * ux
     suy = feat.s * uy
     gx = part * in_fb * relax.gate(cux > 0, cux, M)
