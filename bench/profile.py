@@ -1,6 +1,6 @@
 """Where the closed loop's time goes: kernel time by the source function that made each kernel.
 
-``python -m bench.profile [--batch 512] [--seconds 1] [--devices 1] [--top 25]``
+``python -m bench.profile [--batch 512] [--seconds 1] [--devices 1] [--top 25] [--program loop]``
 
 Runs the reduced closed loop once to compile and once under ``jax.profiler`` (a Perfetto
 trace, read back here), then attributes every kernel's time to the innermost Python
@@ -70,10 +70,14 @@ def _kernel_times(trace_dir: str) -> collections.Counter:
     return times
 
 
-def profile(batch: int, seconds: float, top: int) -> None:
+def profile(batch: int, seconds: float, top: int, program: str = "loop") -> None:
     import jax
-    from bench.run import loop_program
-    _, _, fn, inputs = loop_program("reduced", batch, seconds)
+    from bench.run import gradient_programs, loop_program
+    if program == "loop":
+        _, _, fn, inputs = loop_program("reduced", batch, seconds)
+    else:   # the smooth objective ("value") or its gradient ("forward", "reverse"), as bench times them
+        fns, z = gradient_programs(batch, seconds)
+        fn, inputs = fns[program], (z,)
     where = _frames(fn.lower(*inputs).compile().as_text())
     jax.block_until_ready(fn(*inputs))
     with tempfile.TemporaryDirectory() as d:
@@ -112,6 +116,8 @@ def main(argv=None) -> int:
     ap.add_argument("--devices", type=int, default=1, help="JAX CPU devices (set before JAX starts)")
     ap.add_argument("--top", type=int, default=25)
     ap.add_argument("--sweep", type=str, default=None, help="comma-separated batch sizes: throughput instead")
+    ap.add_argument("--program", choices=("loop", "value", "forward", "reverse"), default="loop",
+                    help="the closed loop (default), or the smooth objective or its gradient as bench times them")
     a = ap.parse_args(argv)
     if "jax" in sys.modules:
         raise SystemExit("bench.profile must set the device count before JAX is imported")
@@ -120,7 +126,7 @@ def main(argv=None) -> int:
     if a.sweep:
         sweep([int(x) for x in a.sweep.split(",")], max(a.seconds, 2.0))
     else:
-        profile(a.batch, a.seconds, a.top)
+        profile(a.batch, a.seconds, a.top, a.program)
     return 0
 
 

@@ -170,14 +170,13 @@ def native_mujoco(seconds: float = 2.0, batch: int = 64) -> dict:
             "threads": os.cpu_count()}
 
 
-def gradient_ratio(batch: int = 128, seconds: float = 2.0) -> dict:
-    """Cost of the gradient of the smooth objective over 5 parameters, as a multiple of one
-    evaluation of the same objective (the same smooth, fixed-length loop at the same traced
-    temperature, the same batch and horizon; compile time apart), in forward mode (jacfwd:
-    the 5 tangents batched) and in reverse mode (grad with ``jax.checkpoint`` around each scan
-    period, ``SimConfig(remat=True)``: the backward pass keeps only the period carries).
-    Also the same gradient over one evaluation of the exact objective with early exit, the
-    loop ``pure-jax evaluate`` and the tuner's monitor run (``exact_eval_*``)."""
+def gradient_programs(batch: int = 128, seconds: float = 2.0):
+    """The programs :func:`gradient_ratio` times, jitted, and their input ``z`` (the node's
+    defaults): the smooth objective (the tuner's gradient loop: fixed length, the smooth
+    controller alone at a traced temperature), its forward-mode gradient (jacfwd: the 5
+    tangents batched), its reverse-mode gradient (grad, ``jax.checkpoint`` per scan period),
+    and the exact objective with early exit (the loop ``pure-jax evaluate`` and the tuner's
+    monitor run)."""
     import dataclasses
     from optimise import objective, tune
     from pure_jax import params as P, sim
@@ -200,16 +199,26 @@ def gradient_ratio(batch: int = 128, seconds: float = 2.0) -> dict:
         res = tune._sc_results(cfg_exact, names, base, zz, prof, courses, keys, 0.0)
         return objective.combine(objective.exact_terms(res, ref), w, 1.0 - res["diverged"])
 
+    return {"value": jax.jit(value), "forward": jax.jit(jax.jacfwd(value)),
+            "reverse": jax.jit(jax.grad(lambda zz: value(zz, cfg_rev))), "exact": jax.jit(exact)}, z
+
+
+def gradient_ratio(batch: int = 128, seconds: float = 2.0) -> dict:
+    """Cost of the gradient of the smooth objective over 5 parameters, as a multiple of one
+    evaluation of the same objective (the same smooth, fixed-length loop at the same traced
+    temperature, the same batch and horizon; compile time apart), in forward mode (jacfwd:
+    the 5 tangents batched) and in reverse mode (grad with ``jax.checkpoint`` around each scan
+    period, ``SimConfig(remat=True)``: the backward pass keeps only the period carries).
+    Also the same gradient over one evaluation of the exact objective with early exit, the
+    loop ``pure-jax evaluate`` and the tuner's monitor run (``exact_eval_*``)."""
+    from pure_jax import params as P
+    fns, z = gradient_programs(batch, seconds)
     # design.md: measure forward and reverse mode, check they agree, report the cheaper one.
     # (Reverse mode without remat measured ~39x on this machine: every tick's residuals stored.)
-    f = jax.jit(value)
-    fe = jax.jit(exact)
-    fwd = jax.jit(jax.jacfwd(value))
-    rev = jax.jit(jax.grad(lambda zz: value(zz, cfg_rev)))
-    _, t_f, _ = _time(f, z, repeats=2)
-    _, t_e, _ = _time(fe, z, repeats=2)
-    _, t_fwd, g_fwd = _time(fwd, z, repeats=2)
-    _, t_rev, g_rev = _time(rev, z, repeats=2)
+    _, t_f, _ = _time(fns["value"], z, repeats=2)
+    _, t_e, _ = _time(fns["exact"], z, repeats=2)
+    _, t_fwd, g_fwd = _time(fns["forward"], z, repeats=2)
+    _, t_rev, g_rev = _time(fns["reverse"], z, repeats=2)
     agree = float(jnp.max(jnp.abs(g_fwd - g_rev)) / (jnp.max(jnp.abs(g_fwd)) + 1e-30))
     best = "forward (jacfwd)" if t_fwd <= t_rev else "reverse (grad, remat per scan period)"
     t_g = min(t_fwd, t_rev)
@@ -217,7 +226,8 @@ def gradient_ratio(batch: int = 128, seconds: float = 2.0) -> dict:
             "reverse_cost_ratio": t_rev / t_f, "reverse_mode": "jax.grad, jax.checkpoint per scan period",
             "exact_eval_gradient_cost_ratio": t_g / t_e, "exact_eval_s": t_e,
             "forward_reverse_max_rel_diff": agree, "eval_s": t_f,
-            "grad_s": t_g, "batch": batch, "params": len(names), "mode": best}
+            "grad_s": t_g, "batch": batch, "params": len(P.DEFAULT_TUNED), "mode": best,
+            "controller": "smooth form alone (smooth_only), temperature 0.5 traced"}
 
 
 def matmul_peak_flops() -> float:
