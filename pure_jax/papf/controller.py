@@ -128,7 +128,7 @@ class ScanFeatures(NamedTuple):
 class SoftFeatures(NamedTuple):
     """The smooth form's per-beam terms that depend only on the scan (and the temperature):
     computed once per scan update (:func:`prepare_scan` with a temperature) instead of in
-    every control tick; the same arithmetic as :func:`_strip_sums_beams` computes per tick."""
+    every control tick (:func:`_strip_sums_beams` computes them itself when they are absent)."""
 
     r_pad: Array      # (N,) softly padded range
     inv_r_pad: Array  # (N,) 1 / r_pad, capped
@@ -353,13 +353,11 @@ def tick_prepared(params, state: ControllerState, features: ScanFeatures, usr, o
 
 def _strip_sums_beams(params, feat, thr, ux, uy, M, relax):
     """Beam by beam (hard or smooth): (sum_x c d^2, nx, sum_y s d^2, ny) over the gated beams."""
-    soft = feat.soft if relax.kind == "soft" else None
-    if soft is None:
-        soft = _soft_features(params, feat, relax) if relax.kind == "soft" else None
     if relax.kind == "hard":
         r_pad, inv_r = feat.r_pad, feat.inv_r_pad
         in_fb, in_lr = feat.fb_strip.astype(r_pad.dtype), feat.lr_strip.astype(r_pad.dtype)
-    else:
+    else:   # the scan's smooth terms, from prepare_scan when it was given the temperature
+        soft = feat.soft if feat.soft is not None else _soft_features(params, feat, relax)
         r_pad, inv_r, in_fb, in_lr = soft
     valid = feat.valid.astype(r_pad.dtype)
     part = valid * relax.gate(r_pad <= thr, thr - r_pad, 1.0)

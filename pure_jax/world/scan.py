@@ -59,8 +59,12 @@ def ray_box_distances(course, origin, dirs):
 
 def _box_frames(course, origin):
     """cos, sin of each box's yaw and the ray origin in each box's frame (B,) each."""
-    cb, sb = jnp.cos(course.box_yaw), jnp.sin(course.box_yaw)
-    rel = origin[None, :] - course.box_center
+    return _frames(course.box_center, course.box_yaw, origin)
+
+
+def _frames(center, yaw, origin):
+    cb, sb = jnp.cos(yaw), jnp.sin(yaw)
+    rel = origin[None, :] - center
     return cb, sb, cb * rel[:, 0] + sb * rel[:, 1], -sb * rel[:, 0] + cb * rel[:, 1]
 
 
@@ -146,10 +150,10 @@ def _dirs(pose, angles):
 
 
 def _scan_arrays(pose, center, half, yaw, mask, angles, normal=False):
+    """The scan from the boxes' arrays: (ranges, or (ranges, face normal x, y) with ``normal``),
+    and the beams' world directions (dx, dy)."""
     dx, dy = _dirs(pose, angles)
-    cb, sb = jnp.cos(yaw), jnp.sin(yaw)
-    rel = pose[None, :2] - center
-    ox, oy = cb * rel[:, 0] + sb * rel[:, 1], -sb * rel[:, 0] + cb * rel[:, 1]
+    cb, sb, ox, oy = _frames(center, yaw, pose[:2])
     stream = _stream_min_normal if normal else _stream_min
     return stream(dx, dy, cb, sb, ox, oy, half[:, 0], half[:, 1], mask), (dx, dy)
 
