@@ -9,6 +9,7 @@ by repeating trials, and the padding is dropped before summarising.
 from __future__ import annotations
 
 import math
+import sys
 from typing import Any, NamedTuple, Sequence
 
 import jax
@@ -80,8 +81,21 @@ def run_trials(cfg: sim.SimConfig, params: ControllerParams, profiles, courses, 
         out.append(jax.tree_util.tree_map(lambda x: np.asarray(x)[:valid], res))
         bar.update(valid)
     bar.close()
-    merged = jax.tree_util.tree_map(lambda *xs: np.concatenate(xs), *out)
-    return shard.gather(merged._asdict())
+    merged = shard.gather(jax.tree_util.tree_map(lambda *xs: np.concatenate(xs), *out)._asdict())
+    _report_cull_misses(cfg, merged, desc)
+    return merged
+
+
+def _report_cull_misses(cfg: sim.SimConfig, results: dict[str, np.ndarray], desc: str) -> None:
+    """One line on stderr when some trial had scan periods the cull could not keep exact (the
+    course packs more boxes near the robot than ``cull_boxes`` / ``contact_boxes`` keep): their
+    results may differ from the full scan's; a larger cull (or 0, every box) removes it."""
+    misses = np.asarray(results.get("cull_misses", np.zeros(0)))
+    hit = misses > 0
+    if hit.any():
+        print(f"pure-jax: warning: {desc}: {int(hit.sum())} of {len(misses)} trials had {int(misses.sum())} scan "
+              f"periods with more boxes near the robot than the cull keeps (cull_boxes={cfg.cull_boxes}, "
+              f"contact_boxes={cfg.contact_boxes}); those periods may differ from a full scan", file=sys.stderr)
 
 
 def summarise(results: dict[str, np.ndarray], mask: np.ndarray | None = None) -> dict[str, float]:
@@ -93,6 +107,8 @@ def summarise(results: dict[str, np.ndarray], mask: np.ndarray | None = None) ->
     ok = mask & ~diverged
     out: dict[str, float] = {"trials": int(mask.sum()), "diverged": int(diverged.sum()),
                              "fell": int((ok & (results["fell"] > 0)).sum())}
+    if "cull_misses" in results:   # trials with periods the cull could not keep exact (sim.py)
+        out["cull_misses"] = int((mask & (np.asarray(results["cull_misses"]) > 0)).sum())
     def mean(x, m):
         return float(np.mean(x[m])) if m.any() else float("nan")
     for k in ("Ci", "Ct", "Cm", "failures", "completed") + EXTRA_KEYS:

@@ -16,7 +16,10 @@ Culling (speed, no change of results): once per scan period the scan tests only 
 boxes that can change the controller's output (:func:`_scan_boxes`, ``cull_boxes``) and
 the contacts and collision accounting only the boxes within reach of the robot during the
 period (:func:`_contact_boxes`, ``contact_boxes``); the rider perceives the whole course.
-``cull_boxes=0, contact_boxes=0`` gives the full loop (tests/test_cull.py compares them).
+``cull_boxes=0, contact_boxes=0`` gives the full loop (tests/test_cull.py compares them). A period
+in which more boxes meet the controller's regions (or lie within reach) than the cull keeps may
+differ from the full loop: such periods are counted per trial (``cull_misses``) and reported by
+:func:`optimise.trials.run_trials` (none on the study's courses at the defaults).
 
 Rider (a modelling choice): the rider plans once per scan period, 20 Hz (behaviour.plan: they
 look for the box ahead, steer, choose a speed and a heading from what they see at the
@@ -117,6 +120,7 @@ class LoopState(NamedTuple):
     progress: Any            # furthest distance along the route reached (m), smooth surrogate of speed
     acc: Accumulators
     key: Any
+    cull_misses: Any         # scan periods whose culled scan or contacts may differ from the whole course's
 
 
 class TrialResult(NamedTuple):
@@ -142,6 +146,7 @@ class TrialResult(NamedTuple):
     peak_speed: Any          # m/s
     lag: Any                 # s: integral of the route fraction still to go (smooth stand-in for Tc)
     sim_time: Any            # s simulated
+    cull_misses: Any         # periods with more boxes in the controller's regions (or in reach) than the cull keeps
 
 
 def route_length(course) -> jax.Array:
@@ -199,7 +204,7 @@ def init_loop(cfg: SimConfig, params: ControllerParams, profile, course, key) ->
         phys=phys, force=force.astype(dtype), ctrl=papf.init_state(), rider=behaviour.init_rider(profile, course),
         coll=collisions.init_collisions(course), ranges=jnp.full((cfg.n_beams,), world_scan.MAX_RANGE, dtype),
         prev_cmd=jnp.zeros(3, dtype), prev_lean_rate_sign=zeros, t=zeros, finished=jnp.bool_(False),
-        finish_time=f32(jnp.inf), done=jnp.bool_(False), progress=zeros, acc=acc, key=key)
+        finish_time=f32(jnp.inf), done=jnp.bool_(False), progress=zeros, acc=acc, key=key, cull_misses=zeros)
 
 
 #: Box culling (closed loop only): margins of the regions that decide which boxes a scan
@@ -389,7 +394,7 @@ def _control_tick(cfg: SimConfig, params, mode, temperature, profile, course, g,
     )
     progress = jnp.maximum(s.progress, _route_progress(g, new_obs.pos))
     new = LoopState(phys, force, ctrl, rider_state, coll, s.ranges, out.vel_cmd, sign, t, finished, finish_time,
-                    done, progress, acc, s.key)
+                    done, progress, acc, s.key, s.cull_misses)
     # Each part keeps the dtype it started with (modules may fix float32 for their state).
     new = jax.tree_util.tree_map(lambda n, o: n.astype(o.dtype), new, s)
     # A trial that is over stays as it ended: nothing after the end counts.
@@ -408,8 +413,9 @@ def _scan_period(cfg: SimConfig, params, mode, temperature, profile, course, tes
     speed = jnp.sqrt(jnp.sum(pose.vel ** 2))
     nb = course.box_mask.shape[0]
     scan_course = course
+    exact = jnp.bool_(True)   # the cull keeps every box that matters (else counted: cull_misses)
     if 0 < cfg.cull_boxes < nb:
-        idx, _ = _scan_boxes(cfg, params, g, course, pose3, speed)
+        idx, exact = _scan_boxes(cfg, params, g, course, pose3, speed)
         scan_course = course._replace(box_center=course.box_center[idx], box_half=course.box_half[idx],
                                       box_yaw=course.box_yaw[idx], box_mask=course.box_mask[idx])
     ranges = world_scan.scan(scan_course, pose3, angles)
@@ -419,7 +425,8 @@ def _scan_period(cfg: SimConfig, params, mode, temperature, profile, course, tes
     features = papf.prepare_scan(params, ranges, angles, temperature)
     s = s._replace(ranges=ranges.astype(s.ranges.dtype), key=key)
     if 0 < cfg.contact_boxes < nb:
-        cidx, _ = _contact_boxes(cfg, g, course, pose.pos, speed)
+        cidx, contacts_exact = _contact_boxes(cfg, g, course, pose.pos, speed)
+        exact = exact & contacts_exact
         boxes = _Boxes(course.box_center[cidx], course.box_half[cidx], g.box_c[cidx], g.box_s[cidx],
                        course.box_mask[cidx])
         sub = s.coll._replace(**{f: getattr(s.coll, f)[cidx] for f in _PER_BOX})
@@ -429,7 +436,8 @@ def _scan_period(cfg: SimConfig, params, mode, temperature, profile, course, tes
     # the rider plans once per period (looks ahead, steers, picks a speed and a heading) from
     # what they see at its start, and acts on the plan every tick
     rider, plan = behaviour.plan(profile, s.rider, pose, course, params.max_speed, tes)
-    s = s._replace(rider=_tree_where(s.done, s.rider, rider))
+    s = s._replace(rider=_tree_where(s.done, s.rider, rider),
+                   cull_misses=s.cull_misses + (~s.done & ~exact).astype(s.cull_misses.dtype))
     draws = jax.random.normal(k_rider, (cfg.scan_every, 2), jnp.float32)
     tick = functools.partial(_control_tick, cfg, params, mode, temperature, profile, course, g, boxes, features,
                              tes, body, plan)
@@ -463,7 +471,7 @@ def _result(cfg: SimConfig, course, s: LoopState, body) -> TrialResult:
         lean_effort=s.acc.lean_effort / n, lean_reversals_per_s=s.acc.lean_reversals / jnp.maximum(s.t, cfg.dt),
         alarm_fraction=s.acc.alarm_ticks / n, soft_penetration=s.acc.soft_penetration, progress=s.progress,
         route_length=route_length(course), min_clearance=s.acc.min_clearance, peak_speed=s.acc.peak_speed,
-        lag=s.acc.lag, sim_time=s.t)
+        lag=s.acc.lag, sim_time=s.t, cull_misses=s.cull_misses)
 
 
 class Trajectory(NamedTuple):

@@ -75,6 +75,22 @@ def test_culled_loop_matches_the_full_loop():
     ref = trials.run_trials(full_cfg, P.controller_params(), profiles, courses, table, seed=5, progress=False)
     for k in ("Ci", "Ct", "Cm", "failures", "completed", "fell", "diverged"):
         np.testing.assert_array_equal(res[k], ref[k], err_msg=k)
+    assert np.all(res["cull_misses"] == 0) and np.all(ref["cull_misses"] == 0)   # exact on every period
     assert np.min(ref["min_clearance"]) < 0.3  # the trials pass close to boxes
     for k, v in ref.items():
         np.testing.assert_allclose(res[k], v, rtol=1e-4, atol=1e-5, err_msg=k)
+
+
+def test_cull_misses_are_counted_and_reported(capsys):
+    """A cull too small for the course (4 scan boxes, 2 contact boxes in the narrow S-turn's
+    corridor) cannot be exact: every trial counts such periods and run_trials says so."""
+    specs = [world_course.load_course("st_narrow")]
+    profiles = rider_profile.sample_population(jax.random.key(2), "all", 2)
+    table = trials.trial_table(2, 1, 1, (sim.MODE_SC,))
+    cfg = sim.SimConfig(max_seconds=1.0, cull_boxes=4, contact_boxes=2)
+    res = trials.run_trials(cfg, P.controller_params(), profiles, world_course.stack_courses(specs), table, seed=1,
+                            progress=False)
+    assert np.all(res["cull_misses"] >= 1) and np.all(res["cull_misses"] <= 20)   # 20 periods in 1 s
+    err = capsys.readouterr().err
+    assert "warning" in err and "2 of 2 trials" in err and "cull_boxes=4" in err
+    assert trials.summarise(res)["cull_misses"] == 2
