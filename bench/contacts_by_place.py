@@ -32,7 +32,6 @@ def box_places(route: np.ndarray, centres: np.ndarray) -> np.ndarray:
 def main() -> None:
     from optimise import study
     from pure_jax import params as P, sim
-    from pure_jax.rider import profile as rider_profile
     from pure_jax.world import course as wc
     ap = argparse.ArgumentParser()
     ap.add_argument("--courses", nargs="+", default=["STN", "ZZN"], choices=list(wc.STUDY_COURSES))
@@ -43,12 +42,7 @@ def main() -> None:
     cfg, params = sim.SimConfig(), P.controller_params(P.defaults())
 
     def final_classes(mode, prof, course, key):
-        tes, body, g = rider_profile.tes_ranges(prof), rider_profile.rider_body(prof), sim._geometry(course)
-        s0 = sim.init_loop(cfg, params, prof, course, key)
-        period = lambda st: sim._scan_period(cfg, params, mode, 0.0, prof, course, tes, body, st, g)
-        _, s = jax.lax.while_loop(lambda c: (c[0] < cfg.n_periods) & ~c[1].done,
-                                  lambda c: (c[0] + 1, period(c[1])), (0, s0))
-        return s.coll.klass
+        return sim.final_state(cfg, params, mode, prof, course, key).coll.klass
     run = jax.jit(jax.vmap(final_classes, in_axes=(0, 0, None, 0)))
     rider = np.repeat(np.arange(n_riders), k)
     prof = jax.tree_util.tree_map(lambda x: x[rider], profiles)

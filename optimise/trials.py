@@ -90,7 +90,7 @@ def _report_cull_misses(cfg: sim.SimConfig, results: dict[str, np.ndarray], desc
     """One line on stderr when some trial had scan periods the cull could not keep exact (the
     course packs more boxes near the robot than ``cull_boxes`` / ``contact_boxes`` keep): their
     results may differ from the full scan's; a larger cull (or 0, every box) removes it."""
-    misses = np.asarray(results.get("cull_misses", np.zeros(0)))
+    misses = np.asarray(results["cull_misses"])
     hit = misses > 0
     if hit.any():
         print(f"pure-jax: warning: {desc}: {int(hit.sum())} of {len(misses)} trials had {int(misses.sum())} scan "

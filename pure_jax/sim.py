@@ -455,7 +455,7 @@ def _scan_period(cfg: SimConfig, params, mode, temperature, profile, course, tes
     return s
 
 
-def _result(cfg: SimConfig, course, s: LoopState, body) -> TrialResult:
+def _result(cfg: SimConfig, course, s: LoopState) -> TrialResult:
     touches, moves, coll_failures = collisions.counts(s.coll)
     obs = get_backend(cfg.backend).observe(s.phys)
     fell = obs.fallen & ~obs.diverged
@@ -482,9 +482,8 @@ class Trajectory(NamedTuple):
     done: Any    # (P,)
 
 
-def rollout(cfg: SimConfig, params: ControllerParams, mode, profile, course, key, temperature=0.0,
-            record: bool = False):
-    """One trial. Returns a :class:`TrialResult` (and a :class:`Trajectory` with ``record``)."""
+def _run(cfg: SimConfig, params: ControllerParams, mode, profile, course, key, temperature, record: bool):
+    """The trial's loop: (the final :class:`LoopState`, a :class:`Trajectory` with ``record``, else None)."""
     tes = rider_profile.tes_ranges(profile)
     body = rider_profile.rider_body(profile)
     mode = jnp.asarray(mode, jnp.int32)
@@ -500,8 +499,7 @@ def rollout(cfg: SimConfig, params: ControllerParams, mode, profile, course, key
             s = period(s)
             obs = get_backend(cfg.backend).observe(s.phys)
             return s, Trajectory(obs.pos, obs.vel, s.done)
-        s, traj = jax.lax.scan(body_fn, s0, None, length=cfg.n_periods)
-        return _result(cfg, course, s, body), traj
+        return jax.lax.scan(body_fn, s0, None, length=cfg.n_periods)
     if cfg.early_exit:
         def cond(c):
             i, s = c
@@ -509,7 +507,21 @@ def rollout(cfg: SimConfig, params: ControllerParams, mode, profile, course, key
         _, s = jax.lax.while_loop(cond, lambda c: (c[0] + 1, period(c[1])), (jnp.int32(0), s0))
     else:
         s, _ = jax.lax.scan(lambda c, _: (period(c), None), s0, None, length=cfg.n_periods)
-    return _result(cfg, course, s, body)
+    return s, None
+
+
+def final_state(cfg: SimConfig, params: ControllerParams, mode, profile, course, key, temperature=0.0) -> LoopState:
+    """One trial's :class:`LoopState` when it is over (or at ``max_seconds``): what
+    :func:`rollout`'s metrics are read from, for diagnostics that need more (the per-box
+    collision classes: bench/contacts_by_place.py)."""
+    return _run(cfg, params, mode, profile, course, key, temperature, False)[0]
+
+
+def rollout(cfg: SimConfig, params: ControllerParams, mode, profile, course, key, temperature=0.0,
+            record: bool = False):
+    """One trial. Returns a :class:`TrialResult` (and a :class:`Trajectory` with ``record``)."""
+    s, traj = _run(cfg, params, mode, profile, course, key, temperature, record)
+    return (_result(cfg, course, s), traj) if record else _result(cfg, course, s)
 
 
 def _vmapped(cfg, record, params, mode, profile, course, key, temperature):
