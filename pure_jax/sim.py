@@ -39,6 +39,7 @@ from typing import Any, NamedTuple
 
 import jax
 import jax.numpy as jnp
+import numpy as np
 
 from pure_jax import papf
 from pure_jax.dynamics import Command
@@ -401,6 +402,12 @@ def _control_tick(cfg: SimConfig, params, mode, temperature, profile, course, g,
     return _tree_where(s.done, (s, sub), (new, new_sub))
 
 
+@functools.lru_cache(maxsize=None)
+def _strip_split(n_beams: int):
+    angle_min, inc, _ = world_scan.beam_angles(n_beams)
+    return papf.controller.strip_split((angle_min + inc * np.arange(n_beams)).astype(np.float32))
+
+
 def _scan_period(cfg: SimConfig, params, mode, temperature, profile, course, tes, body, s: LoopState,
                  g: _Geo | None = None) -> LoopState:
     """One scan period: the scan (of the boxes that can matter, :func:`_scan_boxes`) and its
@@ -421,8 +428,10 @@ def _scan_period(cfg: SimConfig, params, mode, temperature, profile, course, tes
     ranges = world_scan.scan(scan_course, pose3, angles)
     if cfg.scan_sigma > 0 or cfg.scan_dropout > 0:
         ranges = world_scan.add_noise(k_noise, ranges, cfg.scan_sigma, cfg.scan_dropout)
-    # the smooth controller's scan-only terms too, once per period (at the ticks' temperature)
-    features = papf.prepare_scan(params, ranges, angles, temperature)
+    # the smooth controller's scan-only terms too, once per period (at the ticks' temperature);
+    # the exact one's strip sums split their beams (papf.controller.strip_split)
+    split = None if cfg.smooth_only else _strip_split(cfg.n_beams)
+    features = papf.prepare_scan(params, ranges, angles, temperature, split)
     s = s._replace(ranges=ranges.astype(s.ranges.dtype), key=key)
     if 0 < cfg.contact_boxes < nb:
         cidx, contacts_exact = _contact_boxes(cfg, g, course, pose.pos, speed)

@@ -504,3 +504,69 @@ def test_smooth_terms_once_per_scan_and_smooth_only_equal_the_per_tick_form():
     g_alone = jax.jit(jax.grad(lambda e: loss(e, True)))(jnp.float32(5.0))
     np.testing.assert_allclose(float(g_alone), float(g_both), rtol=1e-5)
     assert float(g_both) != 0.0
+
+
+def _closed_loop_scans(key, n_cases, n_beams=360):
+    """Scans as the closed loop sees them: its beam angles, most beams near (0.05 to 3.5 m,
+    both sides of the 1 m split), some NaN, +-inf, 0, negative and tiny ranges."""
+    k1, k2, k3, k4, k5 = jax.random.split(key, 5)
+    pool = jnp.array([np.nan, np.inf, -np.inf, 0.0, -0.5, 0.3, 1e-8, 1.0, 0.999], jnp.float32)
+    r = jax.random.uniform(k1, (n_cases, n_beams), minval=0.05, maxval=3.5)
+    r = jnp.where(jax.random.uniform(k3, (n_cases, n_beams)) < 0.1, jax.random.choice(k2, pool, (n_cases, n_beams)), r)
+    usr = jax.random.uniform(k4, (n_cases, 3), minval=-8.75, maxval=8.75)
+    usr = usr.at[:4, 0].set(0.0).at[4:8, 1].set(0.0)   # a zero command axis gates its strip off
+    odom = jax.random.uniform(k5, (n_cases, 2), minval=-1.2, maxval=1.2)
+    return r, usr, odom
+
+
+def test_strip_split_matches_the_reference_node_and_falls_back_per_beam():
+    """The closed loop's split strip sums (papf.controller.strip_split: far beams per tick,
+    near ones from per-scan moments) against the reference node (float64, beam by beam,
+    tests/reference_node.py), with the node's defaults; and with dist_thre_upper = 1.5 m,
+    where the influence radius can fall below the 1 m split, the ticks fall back to the
+    per-beam sums (and still match the node, concrete or traced parameters: lax.cond),
+    while the split forced on would not."""
+    from pure_jax.papf import controller
+    from pure_jax.world import scan as world_scan
+    import reference_node
+
+    n, n_beams = 48, 360
+    amin, inc, angles = world_scan.beam_angles(n_beams)
+    split = controller.strip_split((amin + inc * np.arange(n_beams)).astype(np.float32))
+    # geometry: 34 beams within 8.6 deg of the x axis can meet the front/back strip beyond 1 m,
+    # 122 within 30 deg of the y axis the left/right one
+    assert (len(split.fb_far), len(split.lr_far)) == (34, 122)
+    r, usr, odom = _closed_loop_scans(jax.random.PRNGKey(7), n)
+    # case 0, by hand: one beam at 59 deg, raw r = 0.97: rx = 0.4996 (left/right strip), a
+    # near beam (|cos a| = 0.515 > 0.5); at rest thr = 1.5 * 0.5 = 0.75 < 0.97: no force (the
+    # split forced on would add m = 5 (1/0.97 - 1/0.75)^2 = 0.46 to the left/right sum)
+    assert np.isclose(float(angles[239]), math.radians(59.0), atol=1e-6) and split.lr_near[239]
+    r = r.at[0].set(jnp.nan).at[0, 239].set(0.97)
+    usr, odom = usr.at[0].set(jnp.array([0.0, 5.0, 0.0])), odom.at[0].set(0.0)
+    old = jnp.asarray(np.random.default_rng(0).uniform(-3, 3, (n, 2)), jnp.float32)
+
+    def ticks(params, force_split=False):
+        def one(q, o, rr, u, od):
+            feat = prepare_scan(q, rr, angles, None, split)
+            if force_split:
+                feat = feat._replace(split=feat.split._replace(ok=jnp.bool_(True)))
+            return tick_prepared(q, ControllerState(o), feat, u, od, 3)
+        return jax.jit(jax.vmap(one, in_axes=(None, 0, 0, 0, 0)))(params, old, r, usr, odom)
+
+    def error(params, out, node_params):
+        st, o = out
+        worst = 0.0
+        for i in range(n):
+            ref_old, ref_vel, *_ = reference_node.node_tick(node_params, np.asarray(old[i], np.float64), np.asarray(r[i]),
+                                                            amin, inc, np.asarray(usr[i]), np.asarray(odom[i]), 3)
+            got = np.concatenate([np.asarray(o.vel_cmd[i], np.float64), np.asarray(st.old[i], np.float64)])
+            want = np.concatenate([ref_vel, ref_old])
+            worst = max(worst, float(np.max(np.abs(got - want) / (1.0 + np.abs(want)))))
+        return worst
+
+    assert error(controller_params(), ticks(controller_params()), {}) < 2e-5
+    low = controller_params()._replace(dist_thre_upper=jnp.float32(1.5))   # a start-up parameter
+    assert error(low, ticks(low), {"dist_thre_upper": 1.5}) < 2e-5
+    assert error(low, ticks(low, force_split=True), {"dist_thre_upper": 1.5}) > 1e-2
+    with pytest.raises(ValueError, match="strip split for 360 beams"):
+        prepare_scan(controller_params(), r[0, :100], angles[:100], None, split)

@@ -7,7 +7,9 @@ parameter names and meanings:
 * :func:`prepare_scan` + :func:`tick_prepared` -- the same tick split in two: everything
   that depends only on the scan (beam directions, end points, padding, strip membership,
   spin samples, the alarm's critical point) is computed once per scan update (20 Hz in
-  the closed loop) and reused by every control tick (200 Hz).
+  the closed loop) and reused by every control tick (200 Hz). Given a :func:`strip_split`
+  of its (fixed) beam angles, the exact form's strip sums test per tick only the beams that
+  can hit a strip beyond 1 m, and take the others' share from per-scan moments.
 
 Everything is unbatched, jit/vmap-able, vectorised over beams, and never emits NaN.
 
@@ -123,6 +125,7 @@ class ScanFeatures(NamedTuple):
     crit_d: Array     # () the critical point's padded range (7.0 if none; may be -inf)
     crit_a: Array     # () its angle (0 if none)
     soft: Any = None  # SoftFeatures at the scan's temperature, or None (computed per tick then)
+    split: Any = None  # SplitFeatures (the exact strip sums' per-scan part), or None (per beam)
 
 
 class SoftFeatures(NamedTuple):
@@ -134,6 +137,74 @@ class SoftFeatures(NamedTuple):
     inv_r_pad: Array  # (N,) 1 / r_pad, capped
     in_fb: Array      # (N,) soft |ry| <= 0.15
     in_lr: Array      # (N,) soft |rx| <= 0.5
+
+
+#: The exact strip sums split their beams at this raw range (m): see :func:`strip_split`.
+SPLIT_RANGE = 1.0
+
+
+class StripSplit(NamedTuple):
+    """Which beams of a fixed set of beam angles can hit inside a strip beyond SPLIT_RANGE.
+
+    A beam with ``|sin a| > FB_STRIP / SPLIT_RANGE`` lies in the front/back strip
+    (``|s r| <= 0.15``) only at a raw range below SPLIT_RANGE, and one with ``|cos a| >
+    LR_STRIP / SPLIT_RANGE`` in the left/right strip only there. The influence radius never
+    falls below ``dist_thre_upper / 2`` (1 m by default), so such a beam, when it is in its
+    strip, takes part in every tick of the scan: its share of the strip sums is a quadratic
+    in ``1 / thr`` fixed by three per-scan moments. Only the other beams (about 36 of 360 for
+    the front/back sum, 122 for the left/right one) need the per-tick test. Static (numpy):
+    built once from the beam angles, outside any trace.
+    """
+
+    fb_far: np.ndarray   # (Kx,) int: beams that can be in the front/back strip beyond SPLIT_RANGE
+    lr_far: np.ndarray   # (Ky,) int: the same for the left/right strip
+    fb_near: np.ndarray  # (N,) bool: the others (in the front/back strip only within SPLIT_RANGE)
+    lr_near: np.ndarray  # (N,) bool
+
+
+class SplitFeatures(NamedTuple):
+    """The per-scan part of the split exact strip sums (:func:`prepare_scan` with a split)."""
+
+    fb_r_pad: Array   # (Kx,) padded range of the far front/back beams
+    fb_inv: Array     # (Kx,) their 1 / r_pad
+    fb_c: Array       # (Kx,) their c_fb
+    lr_r_pad: Array   # (Ky,)
+    lr_inv: Array     # (Ky,)
+    lr_s: Array       # (Ky,) their s_lr
+    fb_pos: Array     # (4,) near front/back beams with c > 0: sum c/r^2, sum c/r, sum c, count
+    fb_neg: Array     # (4,) the same with c < 0 (used when ux < 0)
+    lr_pos: Array     # (4,) near left/right beams with s > 0
+    lr_neg: Array     # (4,)
+    floor: Array      # () dist_thre_upper / 2: the smallest influence radius
+    ok: Array         # () bool: every near beam's padded range is within the floor (params only)
+
+
+def strip_split(angles) -> StripSplit:
+    """The static beam split of the exact strip sums for these (concrete) beam angles."""
+    a = np.asarray(angles, np.float64)
+    # a small margin: the float32 cos and sin of the traced angles round differently
+    fb_far = np.abs(np.sin(a)) <= FB_STRIP / SPLIT_RANGE * (1.0 + 1e-3)
+    lr_far = np.abs(np.cos(a)) <= LR_STRIP / SPLIT_RANGE * (1.0 + 1e-3)
+    return StripSplit(np.nonzero(fb_far)[0].astype(np.int32), np.nonzero(lr_far)[0].astype(np.int32), ~fb_far, ~lr_far)
+
+
+def _split_features(params, split: StripSplit, r_pad, inv_r_pad, c_fb, s_lr) -> SplitFeatures:
+    def moments(w):
+        # w: the beams' c (or s) on the class, 0 elsewhere
+        return jnp.stack([jnp.sum(w * inv_r_pad * inv_r_pad), jnp.sum(w * inv_r_pad), jnp.sum(w),
+                          jnp.sum((w != 0).astype(w.dtype))])
+
+    cn = jnp.where(split.fb_near, c_fb, 0.0)
+    sn = jnp.where(split.lr_near, s_lr, 0.0)
+    floor = 0.5 * _f(params.dist_thre_upper)
+    # near beams in a strip have raw r < SPLIT_RANGE; padding shortens a range unless negative
+    ok = SPLIT_RANGE - jnp.minimum(_f(params.dist_thre_padding), 0.0) <= floor
+    return SplitFeatures(
+        fb_r_pad=r_pad[split.fb_far], fb_inv=inv_r_pad[split.fb_far], fb_c=c_fb[split.fb_far],
+        lr_r_pad=r_pad[split.lr_far], lr_inv=inv_r_pad[split.lr_far], lr_s=s_lr[split.lr_far],
+        fb_pos=moments(jnp.where(cn > 0, cn, 0.0)), fb_neg=moments(jnp.where(cn < 0, cn, 0.0)),
+        lr_pos=moments(jnp.where(sn > 0, sn, 0.0)), lr_neg=moments(jnp.where(sn < 0, sn, 0.0)),
+        floor=floor, ok=ok)
 
 
 def init_state() -> ControllerState:
@@ -225,7 +296,7 @@ def _pad(params, r, rx, ry, c, relax=None):
 
 # --------------------------------------------------------------------------- the scan
 
-def prepare_scan(params, ranges, angles, temperature=None) -> ScanFeatures:
+def prepare_scan(params, ranges, angles, temperature=None, split: StripSplit | None = None) -> ScanFeatures:
     """Everything of one tick that depends only on the scan (onboard.md steps 2-3, spin, alarm).
 
     Args:
@@ -281,6 +352,10 @@ def prepare_scan(params, ranges, angles, temperature=None) -> ScanFeatures:
                         c_fb=c_fb, s_lr=s_lr,
                         fb_strip=fb_strip, lr_strip=lr_strip, empty=empty,
                         spin_d_cw=spin_d_cw, spin_d_ccw=spin_d_ccw, crit_d=crit_d, crit_a=crit_a)
+    if split is not None:
+        if len(split.fb_near) != ranges.shape[-1]:
+            raise ValueError(f"strip split for {len(split.fb_near)} beams given a scan of {ranges.shape[-1]}")
+        feat = feat._replace(split=_split_features(params, split, r_pad, inv_r_pad, c_fb, s_lr))
     static = _static_temperature(temperature)
     if temperature is None or (static is not None and static <= 0.0):
         return feat
@@ -370,7 +445,7 @@ def _strip_sums_beams(params, feat, thr, ux, uy, M, relax):
     return jnp.sum(gx * feat.c * d2), jnp.sum(gx), jnp.sum(gy * feat.s * d2), jnp.sum(gy)
 
 
-def _strip_sums_exact(feat, thr, ux, uy):
+def _strip_sums_per_beam(feat, thr, ux, uy):
     """The exact strip sums, lean: four arrays read per beam (the closed loop's hot path).
 
     ``c_fb`` is c inside the front/back strip and 0 outside, so ``c_fb * ux > 0`` is the strip
@@ -384,6 +459,44 @@ def _strip_sums_exact(feat, thr, ux, uy):
     zero = jnp.zeros_like(d2)
     return (jnp.sum(jnp.where(gx, feat.c_fb * d2, zero)), jnp.sum(gx.astype(d2.dtype)),
             jnp.sum(jnp.where(gy, feat.s_lr * d2, zero)), jnp.sum(gy.astype(d2.dtype)))
+
+
+def _strip_sums_split(sp: SplitFeatures, thr, ux, uy):
+    """:func:`_strip_sums_per_beam` with the beam split of :class:`StripSplit` (valid while
+    ``sp.ok``): the far beams tested one by one, the near ones from their moments, since
+    sum c (1/r - 1/thr)^2 = sum c/r^2 - (2/thr) sum c/r + (1/thr^2) sum c over them."""
+    it = 1.0 / thr
+
+    def far(r_pad, inv, w, u):
+        g = (r_pad <= thr) & (w * u > 0)
+        d = inv - it
+        return jnp.sum(jnp.where(g, w * (d * d), 0.0)), jnp.sum(g.astype(d.dtype))
+
+    def near(pos, neg, u):
+        m = jnp.where(u > 0, pos, jnp.where(u < 0, neg, jnp.zeros_like(pos)))
+        m = jnp.where(thr >= sp.floor, m, jnp.zeros_like(m))   # NaN thr: no beam takes part
+        return m[0] - it * (2.0 * m[1] - it * m[2]), m[3]
+
+    fx, nx = far(sp.fb_r_pad, sp.fb_inv, sp.fb_c, ux)
+    fy, ny = far(sp.lr_r_pad, sp.lr_inv, sp.lr_s, uy)
+    gx, mx = near(sp.fb_pos, sp.fb_neg, ux)
+    gy, my = near(sp.lr_pos, sp.lr_neg, uy)
+    return fx + gx, nx + mx, fy + gy, ny + my
+
+
+def _strip_sums_exact(feat, thr, ux, uy):
+    """The exact strip sums: split (:class:`StripSplit`) when the scan was prepared with one
+    and the parameters allow it (else per beam)."""
+    if feat.split is None:
+        return _strip_sums_per_beam(feat, thr, ux, uy)
+    ok = feat.split.ok
+    if not isinstance(ok, jax.core.Tracer):
+        return (_strip_sums_split(feat.split, thr, ux, uy) if bool(ok)
+                else _strip_sums_per_beam(feat, thr, ux, uy))
+    # the parameters are traced: a real branch while they are shared by the batch (a select
+    # of both where vmap batches them)
+    return jax.lax.cond(ok, lambda a: _strip_sums_split(*a), lambda a: _strip_sums_per_beam(feat, *a[1:]),
+                        (feat.split, thr, ux, uy))
 
 
 def _tick(params, state, features, usr, odom, mode, override, relax, direct=False):
