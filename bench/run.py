@@ -102,12 +102,15 @@ def loop_flops_per_rider_second(cfg, params, inputs) -> float:
     rollout's figure is far too low. Here each piece is compiled without loops: one control
     tick (vmapped) times the control rate, plus per scan period (scan rate): the rider's plan,
     the box selection, the scan of one chunk of 8 boxes times the chunks scanned, and
-    prepare_scan.
+    prepare_scan (with the strip split, as the loop runs it).
     """
     from pure_jax import papf, sim
     from pure_jax.rider import behaviour, profile as rider_profile
     from pure_jax.world import scan as world_scan
-    mode, prof, course, keys = jax.tree_util.tree_map(lambda x: x[:64], inputs)
+    # on one device: the cost analysis of a program over several devices counts one device's
+    # share (a slice of a sharded batch may lie on both)
+    one = jax.local_devices()[0]
+    mode, prof, course, keys = jax.tree_util.tree_map(lambda x: jax.device_put(x[:64], one), inputs)
     n = mode.shape[0]
     s0 = jax.vmap(lambda pr, c, k: sim.init_loop(cfg, params, pr, c, k))(prof, course, keys)
     tes = jax.vmap(rider_profile.tes_ranges)(prof)
@@ -122,14 +125,20 @@ def loop_flops_per_rider_second(cfg, params, inputs) -> float:
     sub = s0.coll if kc == nb else jax.tree_util.tree_map(lambda x: x[:, :kc] if x.ndim == 2 else x, s0.coll)
     sub = sub if kc < nb else None
     ranges = jnp.full((n, cfg.n_beams), 3.0)
-    feat = jax.vmap(lambda r: papf.prepare_scan(params, r, angles))(ranges)
+    split = None if cfg.smooth_only else sim._strip_split(cfg.n_beams)   # as _scan_period prepares it
+    feat = jax.vmap(lambda r: papf.prepare_scan(params, r, angles, None, split))(ranges)
 
     obs = jax.vmap(lambda st: sim.get_backend(cfg.backend).observe(st.phys))(s0)
     plan_fn = lambda pr, rs, o, c, t: behaviour.plan(pr, rs, o, c, params.max_speed, t)
     _, plans = jax.vmap(plan_fn)(prof, s0.rider, obs, course, tes)
     draws = jnp.zeros((n, 2))
 
+    # the loop knows ok when tracing (concrete parameters): trace the tick the same way
+    ok = None if feat.split is None else bool(np.all(np.asarray(feat.split.ok)))
+    feat = feat if feat.split is None else feat._replace(split=feat.split._replace(ok=None))
+
     def tick(pr, c, g, b, f, t, bd, m, pl, st, sb, z):
+        f = f if f.split is None else f._replace(split=f.split._replace(ok=ok))
         return sim._control_tick(cfg, params, m, 0.0, pr, c, g, b, f, t, bd, pl, (st, sb), z)
     # a control tick, plus the rider's plan's share (once per scan period)
     f_tick = _flops(jax.vmap(tick), prof, course, geo, boxes, feat, tes, body, mode, plans, s0, sub, draws)
@@ -138,7 +147,7 @@ def loop_flops_per_rider_second(cfg, params, inputs) -> float:
                             box_yaw=course.box_yaw[:, :8], box_mask=course.box_mask[:, :8])
     pose = jnp.zeros((n, 3))
     f_chunk = _flops(jax.vmap(lambda c, p: world_scan.scan(c, p, angles)), chunk, pose)
-    f_prep = _flops(jax.vmap(lambda r: papf.prepare_scan(params, r, angles)), ranges)
+    f_prep = _flops(jax.vmap(lambda r: papf.prepare_scan(params, r, angles, None, split)), ranges)
     f_sel = 0.0
     if ks < nb:
         f_sel += _flops(jax.vmap(lambda g, c, p: sim._scan_boxes(cfg, params, g, c, p, 0.5)), geo, course, pose)

@@ -176,7 +176,8 @@ class SplitFeatures(NamedTuple):
     lr_pos: Array     # (4,) near left/right beams with s > 0
     lr_neg: Array     # (4,)
     floor: Array      # () dist_thre_upper / 2: the smallest influence radius
-    ok: Array         # () bool: every near beam's padded range is within the floor (params only)
+    ok: Any           # bool: every near beam's padded range is within the floor (params only;
+                      # a Python bool when the parameters are known when tracing, else traced)
 
 
 def strip_split(angles) -> StripSplit:
@@ -198,7 +199,12 @@ def _split_features(params, split: StripSplit, r_pad, inv_r_pad, c_fb, s_lr) -> 
     sn = jnp.where(split.lr_near, s_lr, 0.0)
     floor = 0.5 * _f(params.dist_thre_upper)
     # near beams in a strip have raw r < SPLIT_RANGE; padding shortens a range unless negative
-    ok = SPLIT_RANGE - jnp.minimum(_f(params.dist_thre_padding), 0.0) <= floor
+    dtu, pad = params.dist_thre_upper, params.dist_thre_padding
+    if any(isinstance(x, jax.core.Tracer) for x in (dtu, pad)):
+        ok = SPLIT_RANGE - jnp.minimum(_f(pad), 0.0) <= floor
+    else:   # known when tracing (a Python bool): the ticks trace one form of the sums
+        ok = bool(np.all(SPLIT_RANGE - np.minimum(np.asarray(pad, np.float64), 0.0)
+                         <= 0.5 * np.asarray(dtu, np.float64)))
     return SplitFeatures(
         fb_r_pad=r_pad[split.fb_far], fb_inv=inv_r_pad[split.fb_far], fb_c=c_fb[split.fb_far],
         lr_r_pad=r_pad[split.lr_far], lr_inv=inv_r_pad[split.lr_far], lr_s=s_lr[split.lr_far],
@@ -490,9 +496,8 @@ def _strip_sums_exact(feat, thr, ux, uy):
     if feat.split is None:
         return _strip_sums_per_beam(feat, thr, ux, uy)
     ok = feat.split.ok
-    if not isinstance(ok, jax.core.Tracer):
-        return (_strip_sums_split(feat.split, thr, ux, uy) if bool(ok)
-                else _strip_sums_per_beam(feat, thr, ux, uy))
+    if isinstance(ok, bool):
+        return _strip_sums_split(feat.split, thr, ux, uy) if ok else _strip_sums_per_beam(feat, thr, ux, uy)
     # the parameters are traced: a real branch while they are shared by the batch (a select
     # of both where vmap batches them)
     return jax.lax.cond(ok, lambda a: _strip_sums_split(*a), lambda a: _strip_sums_per_beam(feat, *a[1:]),
