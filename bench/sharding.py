@@ -23,8 +23,9 @@ def main() -> None:
     params = P.controller_params()
     inputs = _inputs(a.batch)
     # One device: the very program each device runs under shard_map, on the whole batch.
-    one_fn = jax.jit(lambda *x: sim._vmapped(cfg, False, params, *x, 0.0))
-    one = jax.device_put(inputs, jax.local_devices()[0])
+    # (the parameters passed as arguments, as batched_rollout's jit takes them)
+    one_fn = jax.jit(lambda p, *x: sim._vmapped(cfg, False, p, *x, 0.0))
+    one = jax.device_put((params,) + tuple(inputs), jax.local_devices()[0])
     _, t1, r1 = _time(one_fn, *one)
     fn = jax.jit(lambda *x: sim.batched_rollout(cfg, params, *x))
     many = shard.shard_batch(inputs)
