@@ -5,6 +5,7 @@ from pure_jax.papf.controller import (
     TickOutput,
     init_state,
     prepare_scan,
+    strip_split,
     tick,
     tick_prepared,
 )
@@ -16,6 +17,7 @@ __all__ = [
     "TickOutput",
     "init_state",
     "prepare_scan",
+    "strip_split",
     "tick",
     "tick_prepared",
     "load_log",
