@@ -310,9 +310,25 @@ def _contact_boxes(cfg: SimConfig, g: _Geo, course, pos, speed):
     Returns (indices (k,), exact ())."""
     k = cfg.contact_boxes
     sd, _ = collisions.box_distance_trig(course.box_center, course.box_half, g.box_c, g.box_s, course.box_mask, pos)
-    neg, idx = jax.lax.top_k(-sd, k + 1)
+    nearest, idx = _smallest(sd, k + 1)
     reach = cfg.scan_every * cfg.dt * (speed + SPEED_MARGIN) + CULL_MARGIN
-    return idx[:k], -neg[k] > collisions.ROBOT_RADIUS + reach
+    return idx[:k], nearest[k] > collisions.ROBOT_RADIUS + reach
+
+
+def _smallest(x, k: int):
+    """The ``k`` smallest of ``x`` (1-D) and their indices, smallest first, ties by lower index:
+    ``top_k(-x, k)``'s choice. By k rounds of argmin: inside the compiled loop XLA:CPU turns
+    top_k into a full sort of every row, about 2 ms a period at batch 512 for 9 of 72 boxes."""
+    iota = jnp.arange(x.shape[0])
+    # +inf entries (masked boxes) rank below the taken ones (+inf), so none is taken twice
+    key = jnp.where(x == jnp.inf, jnp.finfo(x.dtype).max, x)
+    vals, idx = [], []
+    for _ in range(k):
+        i = jnp.argmin(key)
+        vals.append(x[i])
+        idx.append(i)
+        key = jnp.where(iota == i, jnp.inf, key)
+    return jnp.stack(vals), jnp.stack(idx).astype(jnp.int32)
 
 
 class _Boxes(NamedTuple):

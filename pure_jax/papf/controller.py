@@ -189,14 +189,20 @@ def strip_split(angles) -> StripSplit:
     return StripSplit(np.nonzero(fb_far)[0].astype(np.int32), np.nonzero(lr_far)[0].astype(np.int32), ~fb_far, ~lr_far)
 
 
-def _split_features(params, split: StripSplit, r_pad, inv_r_pad, c_fb, s_lr) -> SplitFeatures:
-    def moments(w):
-        # w: the beams' c (or s) on the class, 0 elsewhere
-        return jnp.stack([jnp.sum(w * inv_r_pad * inv_r_pad), jnp.sum(w * inv_r_pad), jnp.sum(w),
-                          jnp.sum((w != 0).astype(w.dtype))])
+def _split_features(params, split: StripSplit, c, s, r_pad, inv_r_pad, c_fb, s_lr) -> SplitFeatures:
+    # The near beams' moments of each class (front/back by the sign of c, left/right by that
+    # of s) as one product with a beam-by-class indicator: one pass over the beams. c and s
+    # come from the beam angles alone, so under vmap the indicator is shared by the batch.
+    classes = jnp.stack([split.fb_near & (c > 0), split.fb_near & (c < 0),
+                         split.lr_near & (s > 0), split.lr_near & (s < 0)], axis=-1).astype(r_pad.dtype)
+    inv2 = inv_r_pad * inv_r_pad
 
-    cn = jnp.where(split.fb_near, c_fb, 0.0)
-    sn = jnp.where(split.lr_near, s_lr, 0.0)
+    def terms(w):   # (4, N): c/r^2, c/r, c, in-strip count, with w = c_fb (or s_lr), 0 off the strip
+        return jnp.stack([w * inv2, w * inv_r_pad, w, (w != 0).astype(w.dtype)])
+
+    hi = jax.lax.Precision.HIGHEST
+    mx = jnp.dot(terms(c_fb), classes[:, :2], precision=hi)   # (4, 2): front, back
+    my = jnp.dot(terms(s_lr), classes[:, 2:], precision=hi)   # (4, 2): left, right
     floor = 0.5 * _f(params.dist_thre_upper)
     # near beams in a strip have raw r < SPLIT_RANGE; padding shortens a range unless negative
     dtu, pad = params.dist_thre_upper, params.dist_thre_padding
@@ -208,8 +214,7 @@ def _split_features(params, split: StripSplit, r_pad, inv_r_pad, c_fb, s_lr) -> 
     return SplitFeatures(
         fb_r_pad=r_pad[split.fb_far], fb_inv=inv_r_pad[split.fb_far], fb_c=c_fb[split.fb_far],
         lr_r_pad=r_pad[split.lr_far], lr_inv=inv_r_pad[split.lr_far], lr_s=s_lr[split.lr_far],
-        fb_pos=moments(jnp.where(cn > 0, cn, 0.0)), fb_neg=moments(jnp.where(cn < 0, cn, 0.0)),
-        lr_pos=moments(jnp.where(sn > 0, sn, 0.0)), lr_neg=moments(jnp.where(sn < 0, sn, 0.0)),
+        fb_pos=mx[:, 0], fb_neg=mx[:, 1], lr_pos=my[:, 0], lr_neg=my[:, 1],
         floor=floor, ok=ok)
 
 
@@ -361,7 +366,7 @@ def prepare_scan(params, ranges, angles, temperature=None, split: StripSplit | N
     if split is not None:
         if len(split.fb_near) != ranges.shape[-1]:
             raise ValueError(f"strip split for {len(split.fb_near)} beams given a scan of {ranges.shape[-1]}")
-        feat = feat._replace(split=_split_features(params, split, r_pad, inv_r_pad, c_fb, s_lr))
+        feat = feat._replace(split=_split_features(params, split, c, s, r_pad, inv_r_pad, c_fb, s_lr))
     static = _static_temperature(temperature)
     if temperature is None or (static is not None and static <= 0.0):
         return feat
