@@ -208,7 +208,8 @@ def gradient_programs(batch: int = 128, seconds: float = 2.0):
         res = tune._sc_results(cfg_exact, names, base, zz, prof, courses, keys, 0.0)
         return objective.combine(objective.exact_terms(res, ref), w, 1.0 - res["diverged"])
 
-    return {"value": jax.jit(value), "forward": jax.jit(jax.jacfwd(value)),
+    return {"value": jax.jit(value),
+            "forward": jax.jit(jax.jacfwd(value), compiler_options=sim.gradient_compiler_options()),
             "reverse": jax.jit(jax.grad(lambda zz: value(zz, cfg_rev))), "exact": jax.jit(exact)}, z
 
 

@@ -24,6 +24,7 @@ therefore needs ``--out`` on a filesystem they share).
 from __future__ import annotations
 
 import dataclasses
+import functools
 import datetime
 import hashlib
 import json
@@ -255,7 +256,14 @@ def _smooth_vg_impl(sim_cfg, names, base, w, z, prof, courses, keys, ref, temper
     return num, den, grad, num_exact, ci_sum
 
 
-_smooth_vg = jax.jit(_smooth_vg_impl, static_argnums=(0, 1, 2, 3))
+@functools.lru_cache(maxsize=None)
+def _smooth_vg_jit():
+    # built on first use: the compile options depend on the backend, started by then
+    return jax.jit(_smooth_vg_impl, static_argnums=(0, 1, 2, 3), compiler_options=sim.gradient_compiler_options())
+
+
+def _smooth_vg(*args):
+    return _smooth_vg_jit()(*args)
 
 
 def _exact_population_impl(sim_cfg, names, base, w, zs, prof, courses, keys, ref):

@@ -219,6 +219,20 @@ _UNROLL_TICKS = 1
 CULL_MARGIN = 0.05           # m, on top of every region (plus 8 sigma of scan noise)
 
 
+#: XLA compile options of forward-mode gradient programs on the CPU (``jax.jit(...,
+#: compiler_options=gradient_compiler_options())``): no YNNPACK library fusions. YNNPACK's
+#: reduce takes its operands materialised, which under 5 tangents are (5, batch, beams) arrays
+#: per strip sum; XLA's own reduction loops fuse those products instead. The forward gradient
+#: of bench's smooth objective: 0.55 s against 0.60 s; the closed loop itself is faster with
+#: them (about 12 %), so only gradient programs drop them.
+GRADIENT_CPU_COMPILER_OPTIONS = {"xla_cpu_experimental_ynn_fusion_type": ""}
+
+
+def gradient_compiler_options():
+    """:data:`GRADIENT_CPU_COMPILER_OPTIONS` on the CPU backend, else None (XLA's defaults)."""
+    return dict(GRADIENT_CPU_COMPILER_OPTIONS) if jax.default_backend() == "cpu" else None
+
+
 def _is_number(x) -> bool:
     return isinstance(x, (int, float)) and not isinstance(x, bool)
 
