@@ -151,7 +151,7 @@ class StripSplit(NamedTuple):
     LR_STRIP / SPLIT_RANGE`` in the left/right strip only there. The influence radius never
     falls below ``dist_thre_upper / 2`` (1 m by default), so such a beam, when it is in its
     strip, takes part in every tick of the scan: its share of the strip sums is a quadratic
-    in ``1 / thr`` fixed by three per-scan moments. Only the other beams (about 36 of 360 for
+    in ``1 / thr`` fixed by three per-scan moments. Only the other beams (34 of 360 beams for
     the front/back sum, 122 for the left/right one) need the per-tick test. Static (numpy):
     built once from the beam angles, outside any trace.
     """
@@ -457,7 +457,8 @@ def _strip_sums_beams(params, feat, thr, ux, uy, M, relax):
 
 
 def _strip_sums_per_beam(feat, thr, ux, uy):
-    """The exact strip sums, lean: four arrays read per beam (the closed loop's hot path).
+    """The exact strip sums beam by beam, lean: four arrays read per beam (the closed loop
+    splits them instead, :func:`_strip_sums_split`, where it can).
 
     ``c_fb`` is c inside the front/back strip and 0 outside, so ``c_fb * ux > 0`` is the strip
     test and the sign gate at once (likewise ``s_lr * uy``); validity is inside both.
