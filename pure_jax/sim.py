@@ -39,7 +39,6 @@ from typing import Any, NamedTuple
 
 import jax
 import jax.numpy as jnp
-import numpy as np
 
 from pure_jax import papf
 from pure_jax.dynamics import Command
@@ -434,8 +433,7 @@ def _control_tick(cfg: SimConfig, params, mode, temperature, profile, course, g,
 
 @functools.lru_cache(maxsize=None)
 def _strip_split(n_beams: int):
-    angle_min, inc, _ = world_scan.beam_angles(n_beams)
-    return papf.controller.strip_split((angle_min + inc * np.arange(n_beams)).astype(np.float32))
+    return papf.controller.strip_split(world_scan.beam_angles_numpy(n_beams)[2])
 
 
 def _scan_period(cfg: SimConfig, params, mode, temperature, profile, course, tes, body, s: LoopState,

@@ -532,7 +532,7 @@ def test_strip_split_matches_the_reference_node_and_falls_back_per_beam():
 
     n, n_beams = 48, 360
     amin, inc, angles = world_scan.beam_angles(n_beams)
-    split = controller.strip_split((amin + inc * np.arange(n_beams)).astype(np.float32))
+    split = controller.strip_split(np.asarray(angles))
     # geometry: 34 beams within 8.6 deg of the x axis can meet the front/back strip beyond 1 m,
     # 122 within 30 deg of the y axis the left/right one
     assert (len(split.fb_far), len(split.lr_far)) == (34, 122)

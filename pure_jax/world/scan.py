@@ -39,12 +39,17 @@ _CHUNK = 8       # boxes per fused pass in scan
 
 def beam_angles(n_beams: int):
     """(angle_min, angle_increment, angles (N,) float32) of an n-beam full-circle scan."""
+    angle_min, inc, angles = beam_angles_numpy(n_beams)
+    return angle_min, inc, jnp.asarray(angles)
+
+
+def beam_angles_numpy(n_beams: int):
+    """:func:`beam_angles` with the angles as a numpy array: concrete inside a trace too."""
     n = int(n_beams)
     if n < 1:
         raise ValueError("n_beams must be >= 1")
     angle_min, inc = -math.pi, 2.0 * math.pi / n
-    angles = jnp.asarray(angle_min + inc * np.arange(n), jnp.float32)
-    return angle_min, inc, angles
+    return angle_min, inc, (angle_min + inc * np.arange(n)).astype(np.float32)
 
 
 def ray_box_distances(course, origin, dirs):
