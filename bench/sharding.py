@@ -7,17 +7,25 @@ from __future__ import annotations
 
 import argparse
 import json
+import time
 
 import jax
 import numpy as np
+
+
+def _seconds(fn, *args) -> float:
+    t0 = time.perf_counter()
+    jax.block_until_ready(fn(*args))
+    return time.perf_counter() - t0
 
 
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--batch", type=int, default=1024)
     ap.add_argument("--seconds", type=float, default=1.0)
+    ap.add_argument("--repeats", type=int, default=3, help="timed runs of each, in turns (best taken)")
     a = ap.parse_args()
-    from bench.run import _inputs, _time
+    from bench.run import _inputs
     from pure_jax import params as P, shard, sim
     cfg = sim.SimConfig(max_seconds=a.seconds, early_exit=False)
     params = P.controller_params()
@@ -26,15 +34,21 @@ def main() -> None:
     # (the parameters passed as arguments, as batched_rollout's jit takes them)
     one_fn = jax.jit(lambda p, *x: sim._vmapped(cfg, False, p, *x, 0.0))
     one = jax.device_put((params,) + tuple(inputs), jax.local_devices()[0])
-    _, t1, r1 = _time(one_fn, *one)
     fn = jax.jit(lambda *x: sim.batched_rollout(cfg, params, *x))
     many = shard.shard_batch(inputs)
-    _, tn, rn = _time(fn, *many)
+    # compile both, then time them in turns, each one's best of --repeats: the machine is
+    # shared and noisy, and a slow spell then costs both alike rather than one of them
+    r1 = jax.block_until_ready(one_fn(*one))
+    rn = jax.block_until_ready(fn(*many))
+    t1 = tn = float("inf")
+    for _ in range(a.repeats):
+        t1 = min(t1, _seconds(one_fn, *one))
+        tn = min(tn, _seconds(fn, *many))
     same = all(np.array_equal(np.asarray(x), np.asarray(y), equal_nan=True)
                for x, y in zip(jax.tree_util.tree_leaves(r1), jax.tree_util.tree_leaves(rn)))
     print(json.dumps({"devices": jax.local_device_count(), "one_device_rider_seconds_per_s": a.batch * a.seconds / t1,
                       "sharded_rider_seconds_per_s": a.batch * a.seconds / tn, "speedup": t1 / tn,
-                      "identical_results": bool(same),
+                      "identical_results": bool(same), "repeats": a.repeats,
                       "identical_note": "one device runs the whole batch in one vmap; results may differ in rounding", "batch": a.batch}))
 
 

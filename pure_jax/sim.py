@@ -40,7 +40,7 @@ from typing import Any, NamedTuple
 import jax
 import jax.numpy as jnp
 
-from pure_jax import papf
+from pure_jax import papf, reductions
 from pure_jax.dynamics import Command
 from pure_jax.params import ControllerParams
 from pure_jax.rider import behaviour, mapping
@@ -265,9 +265,9 @@ def _geometry(course) -> _Geo:
 
 def _route_progress(g: _Geo, pos):
     """:func:`route_progress` from the precomputed route geometry (the same arithmetic)."""
-    u = jnp.clip(jnp.sum((pos - g.route_a) * g.route_ab, axis=-1) / g.seg_len2, 0.0, 1.0)
+    u = jnp.clip(reductions.sum((pos - g.route_a) * g.route_ab) / g.seg_len2, 0.0, 1.0)
     closest = g.route_a + u[:, None] * g.route_ab
-    d2 = jnp.sum((pos - closest) ** 2, axis=-1)
+    d2 = reductions.sum((pos - closest) ** 2)
     d2 = jnp.where(g.valid, d2, jnp.inf)
     i = jnp.argmin(d2)
     return g.cum[i] + u[i] * g.seg_len[i]
@@ -384,7 +384,7 @@ def _control_tick(cfg: SimConfig, params, mode, temperature, profile, course, g,
     # and the next tick's contact force (the contact at a state depends on that state alone).
     sd, n = collisions.box_distance_trig(boxes.center, boxes.half, boxes.c, boxes.s, boxes.mask, new_obs.pos)
     depth, n, v_in, fn = collisions.contact_terms_from(sd, n, boxes.mask, new_obs.vel)
-    force = jnp.stack([jnp.sum(fn * n[:, 0]), jnp.sum(fn * n[:, 1])])
+    force = jnp.stack(reductions.sums(fn * n[:, 0], fn * n[:, 1]))
     if sub is None:
         coll = collisions.update_from_terms(s.coll, depth, v_in, fn, dt)
         new_sub, failed_now = None, coll.failed
@@ -414,7 +414,7 @@ def _control_tick(cfg: SimConfig, params, mode, temperature, profile, course, g,
         active_ticks=a.active_ticks + 1.0,
         intrusion=a.intrusion + jnp.sqrt(jnp.sum((out.vel_cmd[:2] - usr[:2]) ** 2) + 1e-12) / big_m,
         oscillation=a.oscillation + jnp.sqrt(jnp.sum((out.vel_cmd[:2] - s.prev_cmd[:2]) ** 2) + 1e-12) / big_m,
-        lean_effort=a.lean_effort + jnp.mean(jnp.abs(action.torso_torque) / max_moment),
+        lean_effort=a.lean_effort + reductions.sum(jnp.abs(action.torso_torque) / max_moment) / 2,
         lean_reversals=a.lean_reversals + reversal,
         alarm_ticks=a.alarm_ticks + (out.alarm > 0.05).astype(_float()),
         soft_penetration=a.soft_penetration + pen * dt,

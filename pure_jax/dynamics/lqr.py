@@ -45,6 +45,8 @@ from __future__ import annotations
 from typing import NamedTuple
 
 import jax.numpy as jnp
+
+from pure_jax import reductions
 import numpy as np
 
 from pure_jax.dynamics import robot as _robot
@@ -151,7 +153,7 @@ def control(gains: Gains, cs: ControllerState, tilt, tilt_rate, vel_robot, yaw_r
     """
     e = vel_robot - cmd_vel
     x = jnp.stack([tilt, tilt_rate, e, cs.integ], axis=-1)          # (2, 4)
-    u = -jnp.sum(gains.k * x, axis=-1)
+    u = -reductions.sum(gains.k * x, axis=-1)
     tau = smooth_clip(u, gains.torque_limit)
     ey = yaw_rate - cmd_yaw_rate
     uz = -(gains.yaw_kp * ey + gains.yaw_ki * cs.yaw_integ)

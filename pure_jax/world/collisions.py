@@ -53,6 +53,8 @@ from typing import NamedTuple
 import jax
 import jax.numpy as jnp
 
+from pure_jax import reductions
+
 ROBOT_RADIUS = 0.30
 
 CONTACT_STIFFNESS = 1.0e5     # N/m
@@ -204,7 +206,7 @@ def soft_penetration(course, pos, scale: float = 0.01):
 def soft_penetration_from(sd, mask, scale: float = 0.01):
     """:func:`soft_penetration` from the signed distances of :func:`box_distance`."""
     pen = scale * jax.nn.softplus((ROBOT_RADIUS - sd) / scale)
-    return jnp.sum(jnp.where(mask, pen, 0.0))
+    return reductions.sum(jnp.where(mask, pen, 0.0))
 
 
 def soft_counts(cs: CollisionState, scale: float = 0.05):

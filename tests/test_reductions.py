@@ -1,0 +1,43 @@
+"""pure_jax.reductions: jnp.sum's values, as a variadic reduce that XLA:CPU keeps for itself."""
+import jax
+import jax.numpy as jnp
+import numpy as np
+
+from pure_jax import reductions
+
+
+def test_sums_are_jnp_sums_worked_by_hand():
+    x = jnp.array([[1.0, 2.0, 3.0], [4.0, 5.0, 6.0]])
+    np.testing.assert_array_equal(reductions.sum(x), [6.0, 15.0])
+    np.testing.assert_array_equal(reductions.sum(x, axis=0), [5.0, 7.0, 9.0])
+    a, b = reductions.sums(x, 10.0 * x)
+    np.testing.assert_array_equal(a, [6.0, 15.0])
+    np.testing.assert_array_equal(b, [60.0, 150.0])
+    # a row's NaN or inf reaches its own sum only; +inf and -inf make NaN, as in jnp.sum
+    y = jnp.array([[1.0, jnp.nan], [jnp.inf, 2.0], [jnp.inf, -jnp.inf], [-0.5, 0.25]])
+    got = np.asarray(reductions.sum(y))
+    assert np.isnan(got[0]) and got[1] == np.inf and np.isnan(got[2]) and got[3] == -0.25
+    # under vmap, as the closed loop calls it
+    np.testing.assert_array_equal(jax.vmap(reductions.sum)(x), [6.0, 15.0])
+
+
+def test_sums_compile_to_one_variadic_reduce_not_a_ynnpack_call():
+    # (512, 8): the contact boxes of a tick at batch 512, 4096 elements, where XLA:CPU gives
+    # a lone reduce to YNNPACK (ynn_support.cc: IsInstructionPreferredByYnn)
+    x = jnp.ones((512, 8), jnp.float32)
+    hlo = jax.jit(lambda v: reductions.sum(v * 2.0)).lower(x).compile().as_text()
+    assert "__ynn_fusion" not in hlo
+    assert any(line.lstrip().startswith("ROOT") and "(f32[512]{0}, f32[512]{0}) reduce(" in line
+               for line in hlo.splitlines())
+    np.testing.assert_array_equal(jax.jit(lambda v: reductions.sum(v * 2.0))(x), np.full(512, 16.0))
+
+
+def test_sums_differentiate_as_jnp_sums_in_both_modes():
+    x = jnp.array([[1.0, -2.0, 0.5], [3.0, 4.0, -1.0]])
+    w = jnp.array([[2.0, 1.0, -1.0], [0.5, 0.0, 3.0]])
+    f = lambda v: jnp.sum(reductions.sum(v * v * w) ** 2)
+    g = lambda v: jnp.sum(jnp.sum(v * v * w, axis=-1) ** 2)
+    np.testing.assert_allclose(jax.jacfwd(f)(x), jax.jacfwd(g)(x), rtol=1e-6)
+    np.testing.assert_allclose(jax.grad(f)(x), jax.grad(g)(x), rtol=1e-6)
+    a_b = lambda v: jnp.stack(reductions.sums(v, 2.0 * v))
+    np.testing.assert_allclose(jax.jacrev(a_b)(x), jax.jacrev(lambda v: jnp.stack([v.sum(-1), 2.0 * v.sum(-1)]))(x))
