@@ -47,4 +47,3 @@ def _sums_jvp(axis, primals, tangents):
 def sum(x, axis: int = -1):  # noqa: A001 (mirrors jnp.sum)
     """``jnp.sum(x, axis)`` as a variadic reduce (:func:`sums`)."""
     return sums(x, axis=axis)[0]
-

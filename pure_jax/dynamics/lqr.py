@@ -45,10 +45,9 @@ from __future__ import annotations
 from typing import NamedTuple
 
 import jax.numpy as jnp
-
-from pure_jax import reductions
 import numpy as np
 
+from pure_jax import reductions
 from pure_jax.dynamics import robot as _robot
 
 CONTROL_DT = 1.0 / 200.0
