@@ -24,8 +24,8 @@ therefore needs ``--out`` on a filesystem they share).
 from __future__ import annotations
 
 import dataclasses
-import functools
 import datetime
+import functools
 import hashlib
 import json
 import os

@@ -409,12 +409,13 @@ def _control_tick(cfg: SimConfig, params, mode, temperature, profile, course, g,
     pen = collisions.soft_penetration_from(sd, boxes.mask)
     clearance = jnp.min(sd) - collisions.ROBOT_RADIUS
     speed = jnp.sqrt(jnp.sum(new_obs.vel ** 2) + 1e-12)
+    effort = reductions.sum(jnp.abs(action.torso_torque) / max_moment) / action.torso_torque.shape[-1]
     a = s.acc
     acc = Accumulators(
         active_ticks=a.active_ticks + 1.0,
         intrusion=a.intrusion + jnp.sqrt(jnp.sum((out.vel_cmd[:2] - usr[:2]) ** 2) + 1e-12) / big_m,
         oscillation=a.oscillation + jnp.sqrt(jnp.sum((out.vel_cmd[:2] - s.prev_cmd[:2]) ** 2) + 1e-12) / big_m,
-        lean_effort=a.lean_effort + reductions.sum(jnp.abs(action.torso_torque) / max_moment) / 2,
+        lean_effort=a.lean_effort + effort,
         lean_reversals=a.lean_reversals + reversal,
         alarm_ticks=a.alarm_ticks + (out.alarm > 0.05).astype(_float()),
         soft_penetration=a.soft_penetration + pen * dt,
