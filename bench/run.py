@@ -65,13 +65,13 @@ def _time(fn, *args, repeats: int = 1):
 
 
 def loop_program(backend: str, batch: int, seconds: float, n_beams: int = 360):
-    """The benchmarked closed loop: (cfg, params, jitted batched rollout, sharded inputs), fixed
-    length (no early exit), the node's defaults, ``batch`` trials of the study's courses."""
-    from pure_jax import params as P, shard, sim
+    """The benchmarked closed loop: (cfg, params, the batched rollout over every local device,
+    its inputs), fixed length (no early exit), the node's defaults, ``batch`` trials of the
+    study's courses."""
+    from pure_jax import params as P, sim
     cfg = sim.SimConfig(backend=backend, max_seconds=seconds, early_exit=False, n_beams=n_beams)
     params = P.controller_params()
-    inputs = shard.shard_batch(_inputs(batch))
-    return cfg, params, jax.jit(lambda *a: sim.batched_rollout(cfg, params, *a)), inputs
+    return cfg, params, lambda *a: sim.batched_rollout(cfg, params, *a), _inputs(batch)
 
 
 def closed_loop(backend: str, batch: int, seconds: float, n_beams: int = 360) -> dict:

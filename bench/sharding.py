@@ -26,16 +26,15 @@ def main() -> None:
     ap.add_argument("--repeats", type=int, default=3, help="timed runs of each, in turns (best taken)")
     a = ap.parse_args()
     from bench.run import _inputs
-    from pure_jax import params as P, shard, sim
+    from pure_jax import params as P, sim
     cfg = sim.SimConfig(max_seconds=a.seconds, early_exit=False)
     params = P.controller_params()
     inputs = _inputs(a.batch)
-    # One device: the very program each device runs under shard_map, on the whole batch.
-    # (the parameters passed as arguments, as batched_rollout's jit takes them)
-    one_fn = jax.jit(lambda p, *x: sim._vmapped(cfg, False, p, *x, 0.0))
+    # One device: the program batched_rollout gives each device, on the whole batch there.
+    one_fn = lambda p, *x: sim._batched_static(cfg, p, *x, 0.0, False)
     one = jax.device_put((params,) + tuple(inputs), jax.local_devices()[0])
-    fn = jax.jit(lambda *x: sim.batched_rollout(cfg, params, *x))
-    many = shard.shard_batch(inputs)
+    fn = lambda *x: sim.batched_rollout(cfg, params, *x)   # each device its share (shard.over_devices)
+    many = inputs
     # compile both, then time them in turns, each one's best of --repeats: the machine is
     # shared and noisy, and a slow spell then costs both alike rather than one of them
     r1 = jax.block_until_ready(one_fn(*one))
@@ -48,8 +47,7 @@ def main() -> None:
                for x, y in zip(jax.tree_util.tree_leaves(r1), jax.tree_util.tree_leaves(rn)))
     print(json.dumps({"devices": jax.local_device_count(), "one_device_rider_seconds_per_s": a.batch * a.seconds / t1,
                       "sharded_rider_seconds_per_s": a.batch * a.seconds / tn, "speedup": t1 / tn,
-                      "identical_results": bool(same), "repeats": a.repeats,
-                      "identical_note": "one device runs the whole batch in one vmap; results may differ in rounding", "batch": a.batch}))
+                      "identical_results": bool(same), "repeats": a.repeats, "batch": a.batch}))
 
 
 if __name__ == "__main__":

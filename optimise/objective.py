@@ -121,13 +121,20 @@ def smooth_terms(res, ref: Reference, w: Weights, max_seconds: float = 60.0) -> 
             "intrusion": res["intrusiveness"], "oscillation": res["oscillation"], "effort": res["lean_effort"]}
 
 
-def combine_sums(terms: dict, w: Weights, valid):
-    """(sum of the weighted sum over the valid (non-diverged) trials, their count): the parts
-    of :func:`combine`'s mean, which processes holding different trials can add up."""
+def per_trial(terms: dict, w: Weights, valid):
+    """(each trial's weighted sum, 0 where it diverged; each trial's validity as 1.0 or 0.0):
+    the terms of :func:`combine`'s mean, which the tuner adds up on the host in trial order, so
+    the sum is the same however the trials were split between devices and processes."""
     total = (w.ci * terms["ci"] + w.time * terms["time"] + w.intrusion * terms["intrusion"]
              + w.oscillation * terms["oscillation"] + w.effort * terms["effort"])
     valid = jnp.asarray(valid, jnp.float32)
-    return jnp.sum(jnp.where(valid > 0, total, 0.0)), jnp.sum(valid)
+    return jnp.where(valid > 0, total, 0.0), valid
+
+
+def combine_sums(terms: dict, w: Weights, valid):
+    """(sum of the weighted sum over the valid (non-diverged) trials, their count)."""
+    total, valid = per_trial(terms, w, valid)
+    return jnp.sum(total), jnp.sum(valid)
 
 
 def combine(terms: dict, w: Weights, valid) -> jnp.ndarray:

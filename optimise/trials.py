@@ -55,11 +55,11 @@ def run_trials(cfg: sim.SimConfig, params: ControllerParams, profiles, courses, 
                chunk: int = 256, desc: str = "trials", progress: bool = True) -> dict[str, np.ndarray]:
     """Runs every trial of ``table``; returns TrialResult fields as numpy arrays (one entry per trial).
 
-    The batch is sharded over all local devices, and split between processes when
-    ``jax.distributed`` is running; every process returns the whole result. ``chunk``
-    is the number of trials *per device* in one call: the per-device program then has
-    the same shape whatever the device count, so results are bit-identical on 1 or N
-    devices (XLA may round a float sum differently for another batch shape).
+    The batch is split over all local devices (:func:`pure_jax.sim.batched_rollout`), and
+    between processes when ``jax.distributed`` is running; every process returns the whole
+    result, bit-identical on 1 or N devices and processes. ``chunk`` is the number of trials
+    *per device* in one call, so each device's program has the same shape whatever the
+    device count.
     """
     n_all = len(table.rider)
     keys_all = trial_keys(seed, table)
@@ -75,8 +75,7 @@ def run_trials(cfg: sim.SimConfig, params: ControllerParams, profiles, courses, 
         idx = idx_mine[np.arange(i * chunk, (i + 1) * chunk) % n]  # pad the last chunk by wrapping around
         inputs = (jnp.asarray(table.mode[idx], jnp.int32), take(profiles, table.rider[idx]),
                   take(courses, table.course[idx]), keys_all[idx])
-        res = sim.batched_rollout(cfg, params, *shard.shard_batch(inputs))
-        res = jax.device_get(res)
+        res = jax.device_get(sim.batched_rollout(cfg, params, *inputs))  # over the local devices
         valid = min(chunk, n - i * chunk)
         out.append(jax.tree_util.tree_map(lambda x: np.asarray(x)[:valid], res))
         bar.update(valid)

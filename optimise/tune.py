@@ -183,35 +183,37 @@ class Problem:
 
     def smooth_value_and_grad(self, z, step: int, temperature: float):
         """(smooth objective, its gradient in z, exact objective of the same rollouts, mean Ci)
-        on the step's trials, whichever process holds them."""
+        on the step's trials. Each process runs its share of them, each local device its share
+        of that (:func:`pure_jax.shard.over_devices`); every trial's terms are gathered and
+        added up in trial order, so the figures do not depend on the device or process count."""
         if not temperature > 0:
             raise ValueError(f"the smooth objective needs a temperature > 0, got {temperature}")
         table = self.local(self.step_table(step))
         d = len(self.names)
         if len(table.rider):
-            parts = _smooth_vg(self.smooth_cfg, self.names, _freeze(self.base), self.w, jnp.asarray(z),
-                               *self._inputs(step, table), jnp.float32(temperature))
-            parts = np.concatenate([np.ravel(np.asarray(x, np.float64)) for x in parts] + [[len(table.rider)]])
+            prof, courses, keys, ref = self._inputs(step, table)
+            run = lambda zz, t, *a: _smooth_vg(self.smooth_cfg, self.names, _freeze(self.base), self.w, zz, *a, t)
+            parts = shard.concat(shard.over_devices(run, (jnp.asarray(z), jnp.float32(temperature)),
+                                                    (prof, courses, keys, ref)))
         else:   # more processes than trials: this one adds nothing
-            parts = np.zeros(d + 5)
-        parts = shard.sum_over_processes(parts)
-        num, den, grad, num_exact, ci_sum, n = np.split(parts, [1, 2, 2 + d, 3 + d, 4 + d])
-        den = max(float(den[0]), 1.0)
-        return float(num[0]) / den, grad / den, float(num_exact[0]) / den, float(ci_sum[0]) / max(float(n[0]), 1.0)
+            parts = tuple(np.zeros(shape, np.float32) for shape in (0, 0, (0, d), 0, 0))
+        total, valid, jac, total_exact, ci = (np.asarray(x, np.float64) for x in shard.gather(tuple(parts)))
+        den = max(float(valid.sum()), 1.0)
+        return float(total.sum()) / den, jac.sum(0) / den, float(total_exact.sum()) / den, float(ci.mean())
 
     def exact_population(self, zs, step: int):
         """Exact objective (P,) of each candidate in ``zs`` (P, d) on the step's trials
-        (``step = MONITOR``: on the monitor batch), and each one's mean Ci (P,)."""
+        (``step = MONITOR``: on the monitor batch), and each one's mean Ci (P,), split and
+        added up as :meth:`smooth_value_and_grad` does."""
         table = self.local(self.monitor_table() if step == MONITOR else self.step_table(step))
         n_pop = int(np.shape(zs)[0])
         if len(table.rider):
-            num, den, ci_sum = _exact_population(self.sim_cfg, self.names, _freeze(self.base), self.w,
-                                                 jnp.asarray(zs), *self._inputs(step, table))
-            parts = np.concatenate([np.asarray(x, np.float64) for x in (num, den, ci_sum)] + [[len(table.rider)]])
+            run = lambda zz, *a: _exact_population(self.sim_cfg, self.names, _freeze(self.base), self.w, zz, *a)
+            parts = shard.concat(shard.over_devices(run, (jnp.asarray(zs),), self._inputs(step, table)))
         else:
-            parts = np.zeros(3 * n_pop + 1)
-        num, den, ci_sum, n = np.split(shard.sum_over_processes(parts), [n_pop, 2 * n_pop, 3 * n_pop])
-        return num / np.maximum(den, 1.0), ci_sum / max(float(n[0]), 1.0)
+            parts = tuple(np.zeros((0, n_pop), np.float32) for _ in range(3))
+        total, valid, ci = (np.asarray(x, np.float64) for x in shard.gather(tuple(parts)))
+        return total.sum(0) / np.maximum(valid.sum(0), 1.0), ci.mean(0)
 
     def _inputs(self, step: int, table):
         """(profiles, courses, keys, no-shared-control reference) of ``table``'s trials."""
@@ -243,17 +245,19 @@ def _sc_results(sim_cfg, names, base, z, prof, courses, keys, temperature):
 
 
 def _smooth_vg_impl(sim_cfg, names, base, w, z, prof, courses, keys, ref, temperature):
-    """The sums behind the smooth objective's mean over these trials, and the gradient of its
-    numerator (the count of valid trials is piecewise constant in z): (num, count, d num/dz,
-    exact-objective num, sum of Ci)."""
+    """Each trial's part of the smooth objective's mean and its gradient in z: (weighted smooth
+    sum (n,), valid (n,), its Jacobian (n, d), weighted exact sum (n,), Ci (n,)). The host adds
+    them up in trial order (:meth:`Problem.smooth_value_and_grad`); forward mode yields every
+    trial's gradient row at the cost of their sum's (the count of valid trials is piecewise
+    constant in z)."""
     def f(zz):
         res = _sc_results(sim_cfg, names, base, zz, prof, courses, keys, temperature)
         valid = 1.0 - res["diverged"]
-        num, den = objective.combine_sums(objective.smooth_terms(res, ref, w, sim_cfg.max_seconds), w, valid)
-        num_exact, _ = objective.combine_sums(objective.exact_terms(res, ref), w, valid)
-        return num, (num, den, num_exact, jnp.sum(res["Ci"]))
-    grad, (num, den, num_exact, ci_sum) = jax.jacfwd(f, has_aux=True)(z)
-    return num, den, grad, num_exact, ci_sum
+        total, valid = objective.per_trial(objective.smooth_terms(res, ref, w, sim_cfg.max_seconds), w, valid)
+        total_exact, _ = objective.per_trial(objective.exact_terms(res, ref), w, valid)
+        return total, (total, valid, total_exact, res["Ci"])
+    jac, (total, valid, total_exact, ci) = jax.jacfwd(f, has_aux=True)(z)
+    return total, valid, jac, total_exact, ci
 
 
 @functools.lru_cache(maxsize=None)
@@ -267,16 +271,15 @@ def _smooth_vg(*args):
 
 
 def _exact_population_impl(sim_cfg, names, base, w, zs, prof, courses, keys, ref):
+    """Each trial's part of each candidate's exact objective: (weighted sum (n, P), valid
+    (n, P), Ci (n, P)), trial-major, for the host to add up in trial order."""
     n_pop, n = zs.shape[0], keys.shape[0]
     z_all = jnp.repeat(zs, n, axis=0)
     tile = lambda t: jax.tree_util.tree_map(lambda x: jnp.tile(x, (n_pop,) + (1,) * (x.ndim - 1)), t)
     res = _sc_results(sim_cfg, names, base, z_all, tile(prof), tile(courses), tile(keys), jnp.float32(0.0))
     ref_all = objective.Reference(jnp.tile(ref.Tc, n_pop), jnp.tile(ref.lag, n_pop))
-    terms = objective.exact_terms(res, ref_all)
-    valid = (1.0 - res["diverged"]).reshape(n_pop, n)
-    terms = {k: v.reshape(n_pop, n) for k, v in terms.items()}
-    num, den = jax.vmap(lambda t, v: objective.combine_sums(t, w, v))(terms, valid)
-    return num, den, jnp.sum(res["Ci"].reshape(n_pop, n), 1)
+    total, valid = objective.per_trial(objective.exact_terms(res, ref_all), w, 1.0 - res["diverged"])
+    return tuple(x.reshape(n_pop, n).T for x in (total, valid, res["Ci"]))
 
 
 _exact_population = jax.jit(_exact_population_impl, static_argnums=(0, 1, 2, 3))

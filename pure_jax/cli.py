@@ -120,8 +120,8 @@ def _add_bench(sub):
 
 def default_cpu_devices() -> int:
     """One JAX CPU device per core this process may run on (at most 16). On 2 cores two
-    devices ran the closed loop 1.46x faster than one (``pure-jax bench``, sharding): one
-    device's fused loops are split over the cores by XLA, which scales poorly at this
+    devices run the closed loop about 1.5x faster than one (``pure-jax bench``, sharding):
+    one device's fused loops are split over the cores by XLA, which scales poorly at this
     loop's small per-tick work. (The flag only shapes the CPU platform; a GPU stays the
     default device where there is one.)"""
     try:

@@ -1,17 +1,20 @@
 """Scale-out: the trial batch axis over every local device, and over hosts.
 
-Within one process, :func:`shard_batch` lays the leading (trial) axis of every
-input over all local devices with a 1-D mesh; the vmapped rollout is
-embarrassingly parallel, so jit partitions it with no communication and each
-trial computes exactly what it would on one device. On CPUs, several devices
-come from ``XLA_FLAGS=--xla_force_host_platform_device_count=N`` (set before
-JAX is imported); on a GPU machine they are its GPUs.
+Within one process, :func:`over_devices` gives each local device a contiguous share of the
+trials and runs on it the very program one device would run on its share (compiled once
+per device, dispatched to all before any is awaited, so the devices run together). The
+rollout is embarrassingly parallel, and a trial's figures do not depend on which other
+trials share its batch (tests/test_scale.py), so results are bit-identical to one device.
+(A ``shard_map`` over a mesh was not: XLA compiles the per-device program of a partitioned
+module differently, which moved a continuous figure in its last bits.) On CPUs, several
+devices come from ``XLA_FLAGS=--xla_force_host_platform_device_count=N`` (set before JAX is
+imported); on a GPU machine they are its GPUs.
 
 Across processes (a cluster, or two processes on loopback), :func:`initialize`
 starts ``jax.distributed``; each process runs its own slice of the trial table
 (:func:`process_slice`) and :func:`gather` concatenates every slice on every
-process, so all processes end with the same, complete result; :func:`sum_over_processes`
-adds up partial sums (the tuner's objective over each process's trials).
+process, so all processes end with the same, complete result, which each then reduces
+in trial order.
 """
 from __future__ import annotations
 
@@ -30,36 +33,50 @@ def n_local() -> int:
     return jax.local_device_count()
 
 
-P = jax.sharding.PartitionSpec
+def _shares(n: int, k: int) -> list[slice]:
+    """``k`` contiguous shares of ``n`` items, the first ones a ceil(n / k) each."""
+    per = -(-n // k) if k else 0
+    return [slice(min(i * per, n), min((i + 1) * per, n)) for i in range(k)]
 
 
-def batch_mesh():
-    """A 1-D mesh ``("batch",)`` over all local devices (None with one device)."""
-    devices = jax.local_devices()
-    if len(devices) < 2:
-        return None
-    return jax.sharding.Mesh(np.asarray(devices), ("batch",))
+def device_shares(n: int) -> list[slice]:
+    """Each local device's contiguous share of ``n`` trials (empty shares dropped)."""
+    return [s for s in _shares(n, n_local()) if s.stop > s.start]
 
 
-def batch_sharding():
-    """Sharding of a leading batch axis over all local devices (None with one device)."""
-    mesh = batch_mesh()
-    return None if mesh is None else jax.sharding.NamedSharding(mesh, P("batch"))
+def over_devices(fn, shared, batched):
+    """``[fn(*shared, *batched_i) for each local device i]``, where ``batched_i`` is ``batched``
+    with every array of one or more axes cut to device i's share (:func:`device_shares`) of
+    its leading (trial) axis; ``shared``, and the 0-d arrays and numbers of ``batched``, go
+    whole to every device. Every call is dispatched before any result is awaited, so the
+    devices run at once; the outputs stay on their devices, in device order. With one device,
+    or under a trace, this is ``[fn(*shared, *batched)]``."""
+    leaves = jax.tree_util.tree_leaves((shared, batched))
+    if n_local() < 2 or any(isinstance(x, jax.core.Tracer) for x in leaves):
+        return [fn(*shared, *batched)]
+    n = next(int(np.shape(x)[0]) for x in jax.tree_util.tree_leaves(batched) if np.ndim(x) > 0)
+    outs = []
+    for dev, part in zip(jax.local_devices(), device_shares(n)):
+        def put(x, cut=False, dev=dev, part=part):
+            if not isinstance(x, (np.ndarray, jax.Array)):
+                return x
+            return jax.device_put(x[part] if cut and np.ndim(x) > 0 else x, dev)
+        mine = jax.tree_util.tree_map(lambda x: put(x, cut=True), batched)
+        outs.append(fn(*jax.tree_util.tree_map(put, shared), *mine))
+    return outs
 
 
-def shard_batch(tree, sharding=None):
-    """Places every array leaf with a leading axis on ``sharding`` (default: all local devices)."""
-    sharding = sharding if sharding is not None else batch_sharding()
-    if sharding is None:
-        return tree
-    return jax.tree_util.tree_map(lambda x: x if getattr(x, "ndim", 0) == 0 else jax.device_put(x, sharding), tree)
+def concat(outs):
+    """The per-device outputs of :func:`over_devices` as one host tree (numpy), joined along
+    the leading axis in device order."""
+    if len(outs) == 1:
+        return jax.device_get(outs[0])
+    return jax.tree_util.tree_map(lambda *xs: np.concatenate([np.asarray(x) for x in xs]), *jax.device_get(outs))
 
 
 def process_slice(n: int) -> slice:
     """This process's contiguous share of ``n`` items."""
-    p, k = jax.process_index(), jax.process_count()
-    per = -(-n // k)
-    return slice(min(p * per, n), min((p + 1) * per, n))
+    return _shares(n, jax.process_count())[jax.process_index()]
 
 
 def gather(tree):
@@ -77,13 +94,3 @@ def gather(tree):
         g = np.asarray(multihost_utils.process_allgather(padded))  # (processes, width, ...)
         return np.concatenate([g[i, : sizes[i]] for i in range(len(sizes))])
     return jax.tree_util.tree_map(pad_gather, tree)
-
-
-def sum_over_processes(x: np.ndarray) -> np.ndarray:
-    """``x`` (1-D) summed over the ``jax.distributed`` processes, in process order (``x`` itself
-    alone): the partial sums of a mean whose terms the processes hold between them."""
-    if jax.process_count() == 1:
-        return x
-    from jax.experimental import multihost_utils
-    # float32 on the wire (JAX's default dtype; the parts are float32 sums), added in float64
-    return np.sum(np.asarray(multihost_utils.process_allgather(np.asarray(x, np.float32)), np.float64), axis=0)

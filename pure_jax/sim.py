@@ -151,17 +151,18 @@ class TrialResult(NamedTuple):
 
 def route_length(course) -> jax.Array:
     seg = jnp.diff(course.route, axis=0)
-    return jnp.sum(jnp.sqrt(jnp.sum(seg * seg, axis=-1) + 1e-12) * (jnp.arange(seg.shape[0]) < course.route_len - 1))
+    valid = jnp.arange(seg.shape[0]) < course.route_len - 1
+    return reductions.sum(jnp.sqrt(reductions.sum(seg * seg, axis=-1) + 1e-12) * valid)
 
 
 def route_progress(course, pos) -> jax.Array:
     """Arc length of the projection of ``pos`` onto the route polyline (nearest segment)."""
     a, b = course.route[:-1], course.route[1:]
     ab = b - a
-    seg_len2 = jnp.sum(ab * ab, axis=-1) + 1e-9
-    u = jnp.clip(jnp.sum((pos - a) * ab, axis=-1) / seg_len2, 0.0, 1.0)
+    seg_len2 = reductions.sum(ab * ab, axis=-1) + 1e-9
+    u = jnp.clip(reductions.sum((pos - a) * ab, axis=-1) / seg_len2, 0.0, 1.0)
     closest = a + u[:, None] * ab
-    d2 = jnp.sum((pos - closest) ** 2, axis=-1)
+    d2 = reductions.sum((pos - closest) ** 2, axis=-1)
     valid = jnp.arange(ab.shape[0]) < course.route_len - 1
     d2 = jnp.where(valid, d2, jnp.inf)
     seg_len = jnp.sqrt(seg_len2)
@@ -254,12 +255,12 @@ class _Geo(NamedTuple):
 def _geometry(course) -> _Geo:
     a, b = course.route[:-1], course.route[1:]
     ab = b - a
-    seg_len2 = jnp.sum(ab * ab, axis=-1) + 1e-9
+    seg_len2 = reductions.sum(ab * ab, axis=-1) + 1e-9
     valid = jnp.arange(ab.shape[0]) < course.route_len - 1
     seg_len = jnp.sqrt(seg_len2)
     cum = jnp.concatenate([jnp.zeros(1), jnp.cumsum(seg_len * valid)])[:-1]
     half = course.box_half
-    return _Geo(jnp.cos(course.box_yaw), jnp.sin(course.box_yaw), jnp.sqrt(jnp.sum(half * half, -1)), a, ab,
+    return _Geo(jnp.cos(course.box_yaw), jnp.sin(course.box_yaw), jnp.sqrt(reductions.sum(half * half, -1)), a, ab,
                 seg_len2, seg_len, cum, valid, jnp.maximum(route_length(course), 1e-3))
 
 
@@ -408,13 +409,13 @@ def _control_tick(cfg: SimConfig, params, mode, temperature, profile, course, g,
     max_moment = jnp.maximum(body.max_moment, 1.0)
     pen = collisions.soft_penetration_from(sd, boxes.mask)
     clearance = jnp.min(sd) - collisions.ROBOT_RADIUS
-    speed = jnp.sqrt(jnp.sum(new_obs.vel ** 2) + 1e-12)
+    speed = jnp.sqrt(reductions.sum(new_obs.vel ** 2) + 1e-12)
     effort = reductions.sum(jnp.abs(action.torso_torque) / max_moment) / action.torso_torque.shape[-1]
     a = s.acc
     acc = Accumulators(
         active_ticks=a.active_ticks + 1.0,
-        intrusion=a.intrusion + jnp.sqrt(jnp.sum((out.vel_cmd[:2] - usr[:2]) ** 2) + 1e-12) / big_m,
-        oscillation=a.oscillation + jnp.sqrt(jnp.sum((out.vel_cmd[:2] - s.prev_cmd[:2]) ** 2) + 1e-12) / big_m,
+        intrusion=a.intrusion + jnp.sqrt(reductions.sum((out.vel_cmd[:2] - usr[:2]) ** 2) + 1e-12) / big_m,
+        oscillation=a.oscillation + jnp.sqrt(reductions.sum((out.vel_cmd[:2] - s.prev_cmd[:2]) ** 2) + 1e-12) / big_m,
         lean_effort=a.lean_effort + effort,
         lean_reversals=a.lean_reversals + reversal,
         alarm_ticks=a.alarm_ticks + (out.alarm > 0.05).astype(_float()),
@@ -446,7 +447,7 @@ def _scan_period(cfg: SimConfig, params, mode, temperature, profile, course, tes
     key, k_noise, k_rider = jax.random.split(s.key, 3)
     angles = world_scan.beam_angles(cfg.n_beams)[2]
     pose3 = jnp.concatenate([pose.pos, pose.yaw[None]])
-    speed = jnp.sqrt(jnp.sum(pose.vel ** 2))
+    speed = jnp.sqrt(reductions.sum(pose.vel ** 2))
     nb = course.box_mask.shape[0]
     scan_course = course
     exact = jnp.bool_(True)   # the cull keeps every box that matters (else counted: cull_misses)
@@ -576,42 +577,31 @@ def batched_rollout(cfg: SimConfig, params: ControllerParams, mode, profile, cou
                     record: bool = False):
     """:func:`rollout` over a leading batch axis of every argument (params may be shared: leaves of shape ()).
 
-    With several local devices the batch is split between them by ``shard_map``: each
-    device runs the very program one device would run on its share, so results are
-    bit-identical to one device with the same per-device batch (the batch must divide
-    evenly; :func:`optimise.trials.run_trials` pads it so).
+    Called outside a trace with several local devices, each device runs its contiguous share
+    of the batch (:func:`pure_jax.shard.over_devices`): the very program one device would run
+    on that share, all at once. A trial's figures do not depend on which trials share its
+    batch, so the results (numpy, on the host) are bit-identical to one device's. Under a
+    trace (inside another ``jit``) it is the one-device program on the whole batch.
 
     A Python-number ``temperature`` (the default 0.0) is compiled in: the controller then
     traces its exact form alone (an array traces both forms and selects, see papf).
     """
+    from pure_jax import shard
     if _is_number(temperature):
-        return _batched_static(cfg, params, mode, profile, course, key, float(temperature), record)
-    return _batched(cfg, params, mode, profile, course, key, temperature, record)
+        run = lambda *a: _batched_static(cfg, *a, float(temperature), record)
+        args = (params, mode, profile, course, key)
+    else:
+        run = lambda *a: _batched(cfg, *a, record)
+        args = (params, mode, profile, course, key, temperature)
+    outs = shard.over_devices(run, (), args)
+    return outs[0] if len(outs) == 1 else shard.concat(outs)
 
 
 @functools.partial(jax.jit, static_argnames=("cfg", "record", "temperature"))
 def _batched_static(cfg, params, mode, profile, course, key, temperature, record):
-    return _sharded(cfg, record, params, mode, profile, course, key, temperature)
+    return _vmapped(cfg, record, params, mode, profile, course, key, temperature)
 
 
 @functools.partial(jax.jit, static_argnames=("cfg", "record"))
 def _batched(cfg, params, mode, profile, course, key, temperature, record):
-    return _sharded(cfg, record, params, mode, profile, course, key, jnp.asarray(temperature, _float()))
-
-
-def _sharded(cfg, record, params, mode, profile, course, key, temperature):
-    from pure_jax import shard
-    mesh = shard.batch_mesh()
-    n = jnp.shape(mode)[0]
-    body = lambda *a: _vmapped(cfg, record, *a, temperature)
-    if mesh is None or n % mesh.size:
-        return body(params, mode, profile, course, key)
-    spec = lambda tree: jax.tree_util.tree_map(lambda x: shard.P("batch") if jnp.ndim(x) > 0 else shard.P(), tree)
-    if _is_number(temperature):
-        args = (params, mode, profile, course, key)
-    else:
-        args = (params, mode, profile, course, key, temperature)
-        body = lambda *a: _vmapped(cfg, record, *a)
-    out_shape = jax.eval_shape(body, *args)
-    return jax.shard_map(body, mesh=mesh, in_specs=tuple(spec(a) for a in args),
-                         out_specs=spec(out_shape), check_vma=False)(*args)
+    return _vmapped(cfg, record, params, mode, profile, course, key, jnp.asarray(temperature, _float()))

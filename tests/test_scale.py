@@ -36,20 +36,13 @@ def single(tmp_path_factory):
     return dict(np.load(path))
 
 
-COUNTS = ("Ci", "Ct", "Cm", "failures", "completed", "fell", "diverged")
 
-
-def _assert_same(a, b, exact_all=True):
-    """Counts must agree exactly; with ``exact_all`` every figure must. Across device
-    counts XLA's CPU code generation may round a continuous figure differently in the
-    last place (seen: 1 ulp in one accumulated metric), so there it is held to 1e-6."""
+def _assert_same(a, b):
+    """Every figure of every trial, counts and continuous ones alike, bit for bit."""
+    assert set(a) == set(b)
     for k in a:
-        if k in ("devices", "processes"):
-            continue
-        if exact_all or k in COUNTS:
+        if k not in ("devices", "processes"):
             np.testing.assert_array_equal(a[k], b[k], err_msg=k)
-        else:
-            np.testing.assert_allclose(a[k], b[k], rtol=1e-6, atol=1e-9, err_msg=k)
 
 
 def test_sharded_over_two_cpu_devices_is_identical(single, tmp_path):
@@ -57,7 +50,7 @@ def test_sharded_over_two_cpu_devices_is_identical(single, tmp_path):
     _wait(_run([path], {"XLA_FLAGS": "--xla_force_host_platform_device_count=2"}))
     sharded = dict(np.load(path))
     assert int(sharded["devices"]) == 2
-    _assert_same(single, sharded, exact_all=False)
+    _assert_same(single, sharded)
 
 
 def test_two_processes_on_loopback_agree_with_one(single, tmp_path):
@@ -75,24 +68,60 @@ def test_two_processes_on_loopback_agree_with_one(single, tmp_path):
 TUNE_SCRIPT = os.path.join(os.path.dirname(__file__), "scripts", "multiprocess_tune.py")
 
 
-def test_the_tuners_objective_and_gradient_over_two_processes_agree_with_one(tmp_path):
-    """Each process runs its share of the trials (3 split 2 + 1) and the sums are added over
-    processes: the CMA-ES fitnesses, the smooth objective and its gradient are one process's,
-    up to float32 rounding of the partial sums (1e-5 relative)."""
-    def run(args):
+def test_the_tuners_objective_and_gradient_over_two_processes_or_devices_agree_with_one(tmp_path):
+    """Two processes each run their share of the trials (3 split 2 + 1), and so do the two
+    devices of one process; every trial's terms are gathered and added up in trial order, so
+    the CMA-ES fitnesses and the smooth and exact objectives are one device's, bit for bit.
+    The gradient is held to 1e-6 relative: a forward-mode program's tangents of a trial still
+    round differently in the last bits for another batch shape (seen: 1e-7 relative, 3 trials
+    against 2 + 1)."""
+    def run(args, env_extra=None):
         env = {k: v for k, v in os.environ.items() if k != "XLA_FLAGS"}
+        env.update(env_extra or {})
         return subprocess.Popen([sys.executable, TUNE_SCRIPT, *args], env=env, stdout=subprocess.PIPE,
                                 stderr=subprocess.PIPE, text=True)
     addr = f"127.0.0.1:{_free_port()}"
-    paths = [str(tmp_path / f"p{i}.npz") for i in range(2)] + [str(tmp_path / "one.npz")]
+    paths = [str(tmp_path / f"p{i}.npz") for i in range(2)] + [str(tmp_path / "one.npz"), str(tmp_path / "two.npz")]
     procs = [run([paths[i], addr, "2", str(i)]) for i in range(2)] + [run([paths[2]])]  # all three at once
+    procs.append(run([paths[3]], {"XLA_FLAGS": "--xla_force_host_platform_device_count=2"}))
     for p in procs:
         _wait(p)
     one = dict(np.load(paths[2]))
-    assert int(one["processes"]) == 1
+    assert int(one["processes"]) == 1 and int(one["devices"]) == 1
+    two = dict(np.load(paths[3]))
+    assert int(two["processes"]) == 1 and int(two["devices"]) == 2
     for path in paths[:2]:
         multi = dict(np.load(path))
         assert int(multi["processes"]) == 2
-        for k in ("fit", "ci", "value", "grad", "exact", "ci_g"):
-            np.testing.assert_allclose(multi[k], one[k], rtol=1e-5, atol=1e-8, err_msg=k)
-        assert np.all(np.sign(multi["grad"]) == np.sign(one["grad"]))
+        for other in (multi, two):
+            for k in ("fit", "ci", "value", "exact", "ci_g"):
+                np.testing.assert_array_equal(other[k], one[k], err_msg=k)
+            np.testing.assert_allclose(other["grad"], one["grad"], rtol=1e-6, atol=0, err_msg="grad")
+            assert np.all(np.sign(other["grad"]) == np.sign(one["grad"]))
+
+
+def test_a_trials_figures_do_not_depend_on_the_trials_beside_it():
+    """What makes the device split exact: the first 8 of 840 trials alone give every figure
+    the 840 give them. XLA:CPU hands a reduction of 4096 elements or more to YNNPACK, which
+    adds in an order that depends on the batch (840 trials x 6 route segments, x 5 speed
+    limits, x 72 boxes are all past 4096, 8 trials are not): such sums are reductions.sum.
+    (Before, the route length differed in every trial, and a few trials' intrusiveness,
+    oscillation and peak speed.)"""
+    import jax
+    import jax.numpy as jnp
+    from optimise import trials
+    from pure_jax import params as P, sim
+    from pure_jax.rider import profile as rider_profile
+    from pure_jax.world import course as world_course
+    specs = [world_course.load_course(n) for n in world_course.STUDY_COURSES.values()]
+    courses = world_course.stack_courses(specs)
+    profiles = rider_profile.sample_population(jax.random.key(0), "all", 16)
+    n = 840
+    table = trials.TrialTable(np.arange(n) % 16, np.arange(n) % len(specs), np.arange(n) // 64, np.full(n, sim.MODE_SC))
+    inputs = (jnp.asarray(table.mode, jnp.int32), trials.take(profiles, table.rider),
+              trials.take(courses, table.course), trials.trial_keys(0, table))
+    cfg = sim.SimConfig(max_seconds=0.25)
+    run = lambda *a: jax.device_get(sim.batched_rollout(cfg, P.controller_params(), *a))._asdict()
+    every = run(*inputs)
+    first = run(*jax.tree_util.tree_map(lambda x: x[:8], inputs))
+    _assert_same({k: v[:8] for k, v in every.items()}, first)

@@ -6,6 +6,8 @@ from typing import Any, Callable, NamedTuple
 import jax
 import jax.numpy as jnp
 
+from pure_jax import reductions
+
 FALL_TILT = jnp.deg2rad(30.0)   # rad: beyond this total body tilt the robot has fallen
 
 
@@ -47,7 +49,7 @@ def rot2(yaw):
 
 
 def safe_norm(x):
-    return jnp.sqrt(jnp.sum(x * x) + 1e-12)
+    return jnp.sqrt(reductions.sum(x * x) + 1e-12)
 
 
 def all_finite(tree) -> jnp.ndarray:

@@ -129,6 +129,7 @@ from typing import Any, NamedTuple
 import jax
 import jax.numpy as jnp
 
+from pure_jax import reductions
 from pure_jax.params import LIVE_PARAMS
 from pure_jax.rider.profile import RiderProfile, TesRanges, tes_ranges, torso_inertia, trunk_model
 from pure_jax.world.collisions import ROBOT_RADIUS, box_distance
@@ -190,7 +191,7 @@ class RiderAction(NamedTuple):
 
 # ---------------------------------------------------------------- smooth helpers
 def _norm(v):
-    return jnp.sqrt(jnp.sum(v * v, axis=-1) + _TINY)
+    return jnp.sqrt(reductions.sum(v * v, axis=-1) + _TINY)
 
 
 def _relu_s(x, scale=0.02):
@@ -205,7 +206,12 @@ def softsat(x):
 
 
 def _softmin(v, tau):
-    return -tau * jax.nn.logsumexp(-v / tau)
+    # jax.nn.logsumexp's arithmetic (shift by the max, its gradient stopped), with the sum as
+    # reductions.sum: jnp.sum's YNNPACK reduce adds in an order that depends on the batch size
+    x = -v / tau
+    m = jax.lax.stop_gradient(jnp.max(x))
+    m = jnp.where(jnp.isfinite(m), m, 0.0)
+    return -tau * (m + jnp.log(reductions.sum(jnp.exp(x - m))))
 
 
 def _rot(yaw, v):
@@ -228,7 +234,7 @@ def _route(course) -> _Route:
     n = jnp.asarray(course.route_len, jnp.int32)
     a, b = pts[:-1], pts[1:]
     vec = b - a
-    length = jnp.sqrt(jnp.sum(vec * vec, axis=-1))
+    length = jnp.sqrt(reductions.sum(vec * vec, axis=-1))
     idx = jnp.arange(a.shape[0])
     valid = (idx < n - 1) & (length > 1e-6)
     length = jnp.where(valid, length, 0.0)
@@ -257,9 +263,9 @@ def _project(r: _Route, p, s_prev, window):
     lo = jnp.maximum(r.cum[:-1], s_prev)
     hi = jnp.where(idx == r.last, s_prev + window, jnp.minimum(r.cum[1:], s_prev + window))
     ok = r.valid & (lo <= hi)
-    s = jnp.clip(r.cum[:-1] + jnp.sum((p - r.a) * r.dir, axis=-1), lo, hi)
+    s = jnp.clip(r.cum[:-1] + reductions.sum((p - r.a) * r.dir, axis=-1), lo, hi)
     q = r.a + r.dir * (s - r.cum[:-1])[:, None]
-    dist = jnp.where(ok, jnp.sum((p - q) ** 2, axis=-1), jnp.inf)
+    dist = jnp.where(ok, reductions.sum((p - q) ** 2, axis=-1), jnp.inf)
     best = jnp.argmin(dist)
     return jnp.where(jnp.any(ok), s[best], s_prev)
 
@@ -285,7 +291,7 @@ def _corners(r: _Route, cut) -> _Corners:
     """
     d0, d1 = r.dir[:-1], r.dir[1:]
     ok = r.valid[:-1] & r.valid[1:]
-    cos = jnp.clip(jnp.sum(d0 * d1, axis=-1), -1.0, 1.0)
+    cos = jnp.clip(reductions.sum(d0 * d1, axis=-1), -1.0, 1.0)
     sin = d0[:, 0] * d1[:, 1] - d0[:, 1] * d1[:, 0]
     theta = jnp.arctan2(jnp.abs(sin), cos)
     half_theta = 0.5 * theta
@@ -475,7 +481,7 @@ def plan(profile: RiderProfile, rs: RiderState, obs, course, max_speed=DEFAULT_M
     s_ant = s + t_ant * speed
     ref, tangent = _reference(r, corners, s_ant)
     normal = jnp.stack([-tangent[1], tangent[0]])
-    cross = jnp.sum((pos + t_ant * vel - ref) * normal)
+    cross = reductions.sum((pos + t_ant * vel - ref) * normal)
     v_lat = -LATERAL_MAX * softsat(profile.steering_gain * LATERAL_GAIN * cross / LATERAL_MAX)
     dvec = profile.preferred_speed * tangent + v_lat * normal
     d = dvec / _norm(dvec)
@@ -487,7 +493,7 @@ def plan(profile: RiderProfile, rs: RiderState, obs, course, max_speed=DEFAULT_M
         return tuple(jnp.asarray(x, jnp.float32) for x in (_box_ahead(course, pos, d), pos, d))
 
     def held():
-        gone = jnp.clip(rs.seen_dist - jnp.sum((pos - rs.seen_origin) * rs.seen_dir), 0.0, PERCEPTION_RANGE)
+        gone = jnp.clip(rs.seen_dist - reductions.sum((pos - rs.seen_origin) * rs.seen_dir), 0.0, PERCEPTION_RANGE)
         seen = jnp.where(rs.seen_dist >= PERCEPTION_RANGE, PERCEPTION_RANGE, gone)
         return tuple(jnp.asarray(x, jnp.float32) for x in (seen, rs.seen_origin, rs.seen_dir))
 
@@ -508,7 +514,7 @@ def plan(profile: RiderProfile, rs: RiderState, obs, course, max_speed=DEFAULT_M
     eps = jnp.clip(k2 * (profile.reaction_delay / APPROACH_CROSSOVER) ** 2, 0.01, 1.0)
     v_obs = jnp.sqrt(k2) * gap / jnp.sqrt(jnp.abs(gap) + eps)
     # facing: the rider drives along the robot's heading, slowing while it still points away
-    align = jnp.sum(jnp.stack([jnp.cos(yaw), jnp.sin(yaw)]) * d)
+    align = reductions.sum(jnp.stack([jnp.cos(yaw), jnp.sin(yaw)]) * d)
     v_align = profile.preferred_speed * _relu_s((align - ALIGN_COS) / (1.0 - ALIGN_COS), 0.05)
     limits = jnp.concatenate([jnp.stack([profile.preferred_speed, v_obs, v_align]), v_turn,
                               _room_limits(rs, s, profile)])
@@ -578,7 +584,7 @@ def tick(profile: RiderProfile, rs: RiderState, pl: Plan, obs, draw, dt):
     # 6. heading: twist toward the planned heading, easing off as the robot already turns
     h = jnp.stack([jnp.cos(yaw), jnp.sin(yaw)])
     hd = pl.heading_dir
-    e = jnp.arctan2(h[0] * hd[1] - h[1] * hd[0], jnp.sum(h * hd))
+    e = jnp.arctan2(h[0] * hd[1] - h[1] * hd[0], reductions.sum(h * hd))
     az = softsat(profile.yaw_gain * e - YAW_DAMPING * jnp.asarray(obs.yaw_rate, jnp.float32))
     twist_target = -az * jnp.where(az > 0, pl.yaw_ranges[0], pl.yaw_ranges[1])
     beta = 1.0 - jnp.exp(-dt / (TWIST_LAG_DELAY * profile.reaction_delay + TWIST_LAG_EXTRA))

@@ -138,7 +138,7 @@ def contact_terms_from(sd, n, mask, vel):
 def contact(course, pos, vel):
     """(force (2,) N in the world frame that the boxes exert on the robot, depth (B,) m)."""
     depth, n, _, fn = _contact_terms(course, pos, vel)
-    return jnp.sum(fn[:, None] * n, axis=0), depth
+    return reductions.sum(fn[:, None] * n, axis=0), depth
 
 
 def classify(peak_depth, peak_speed, push_time):
@@ -220,4 +220,4 @@ def soft_counts(cs: CollisionState, scale: float = 0.05):
     p_fail = 1 - (1 - above(cs.peak_speed, V_FAIL)) * (1 - above(cs.peak_depth, D_FAIL)) * (1 - above(cs.push_time, T_FAIL))
     p_move = jnp.maximum(p_move, p_fail)
     w = jnp.where(hit, 1.0, 0.0)
-    return jnp.sum(w * (1 - p_move)), jnp.sum(w * (p_move - p_fail)), jnp.sum(w * p_fail)
+    return reductions.sums(w * (1 - p_move), w * (p_move - p_fail), w * p_fail)
