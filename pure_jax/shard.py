@@ -55,15 +55,17 @@ def over_devices(fn, shared, batched):
     if n_local() < 2 or any(isinstance(x, jax.core.Tracer) for x in leaves):
         return [fn(*shared, *batched)]
     n = next(int(np.shape(x)[0]) for x in jax.tree_util.tree_leaves(batched) if np.ndim(x) > 0)
-    outs = []
+    # Every share is cut and placed before any call: a cut of an array that lies on device 0
+    # runs on device 0, and would otherwise wait there behind device 0's rollout.
+    calls = []
     for dev, part in zip(jax.local_devices(), device_shares(n)):
         def put(x, cut=False, dev=dev, part=part):
             if not isinstance(x, (np.ndarray, jax.Array)):
                 return x
             return jax.device_put(x[part] if cut and np.ndim(x) > 0 else x, dev)
-        mine = jax.tree_util.tree_map(lambda x: put(x, cut=True), batched)
-        outs.append(fn(*jax.tree_util.tree_map(put, shared), *mine))
-    return outs
+        calls.append((jax.tree_util.tree_map(put, shared), jax.tree_util.tree_map(lambda x: put(x, cut=True), batched)))
+    jax.block_until_ready(calls)
+    return [fn(*mine_shared, *mine) for mine_shared, mine in calls]
 
 
 def concat(outs):
