@@ -220,7 +220,8 @@ def gradient_ratio(batch: int = 128, seconds: float = 2.0) -> dict:
     the 5 tangents batched) and in reverse mode (grad with ``jax.checkpoint`` around each scan
     period, ``SimConfig(remat=True)``: the backward pass keeps only the period carries).
     Also the same gradient over one evaluation of the exact objective with early exit, the
-    loop ``pure-jax evaluate`` and the tuner's monitor run (``exact_eval_*``)."""
+    loop ``pure-jax evaluate`` and the tuner's monitor run (``exact_eval_*``). Each program is
+    one ``jit``, so all of them run on one device (the tuner gives each device its share)."""
     from pure_jax import params as P
     fns, z = gradient_programs(batch, seconds)
     # design.md: measure forward and reverse mode, check they agree, report the cheaper one.
