@@ -189,15 +189,9 @@ class Problem:
         if not temperature > 0:
             raise ValueError(f"the smooth objective needs a temperature > 0, got {temperature}")
         table = self.local(self.step_table(step))
-        d = len(self.names)
-        if len(table.rider):
-            prof, courses, keys, ref = self._inputs(step, table)
-            run = lambda zz, t, *a: _smooth_vg(self.smooth_cfg, self.names, _freeze(self.base), self.w, zz, *a, t)
-            parts = shard.concat(shard.over_devices(run, (jnp.asarray(z), jnp.float32(temperature)),
-                                                    (prof, courses, keys, ref)))
-        else:   # more processes than trials: this one adds nothing
-            parts = tuple(np.zeros(shape, np.float32) for shape in (0, 0, (0, d), 0, 0))
-        total, valid, jac, total_exact, ci = (np.asarray(x, np.float64) for x in shard.gather(tuple(parts)))
+        run = lambda zz, t, *a: _smooth_vg(self.smooth_cfg, self.names, _freeze(self.base), self.w, zz, *a, t)
+        total, valid, jac, total_exact, ci = self._trial_parts(
+            run, (jnp.asarray(z), jnp.float32(temperature)), step, table, (0, 0, (0, len(self.names)), 0, 0))
         den = max(float(valid.sum()), 1.0)
         return float(total.sum()) / den, jac.sum(0) / den, float(total_exact.sum()) / den, float(ci.mean())
 
@@ -207,13 +201,20 @@ class Problem:
         added up as :meth:`smooth_value_and_grad` does."""
         table = self.local(self.monitor_table() if step == MONITOR else self.step_table(step))
         n_pop = int(np.shape(zs)[0])
-        if len(table.rider):
-            run = lambda zz, *a: _exact_population(self.sim_cfg, self.names, _freeze(self.base), self.w, zz, *a)
-            parts = shard.concat(shard.over_devices(run, (jnp.asarray(zs),), self._inputs(step, table)))
-        else:
-            parts = tuple(np.zeros((0, n_pop), np.float32) for _ in range(3))
-        total, valid, ci = (np.asarray(x, np.float64) for x in shard.gather(tuple(parts)))
+        run = lambda zz, *a: _exact_population(self.sim_cfg, self.names, _freeze(self.base), self.w, zz, *a)
+        total, valid, ci = self._trial_parts(run, (jnp.asarray(zs),), step, table, ((0, n_pop),) * 3)
         return total.sum(0) / np.maximum(valid.sum(0), 1.0), ci.mean(0)
+
+    def _trial_parts(self, run, shared, step: int, table, empty_shapes):
+        """Every trial's terms, ``run(*shared, profiles, courses, keys, reference)`` over
+        ``table`` (this process's trials, each local device running its share), gathered from
+        every process in trial order, as float64. A process with no trials (more processes than
+        trials) adds empty float32 arrays of ``empty_shapes``."""
+        if len(table.rider):
+            parts = shard.concat(shard.over_devices(run, shared, self._inputs(step, table)))
+        else:
+            parts = tuple(np.zeros(shape, np.float32) for shape in empty_shapes)
+        return tuple(np.asarray(x, np.float64) for x in shard.gather(tuple(parts)))
 
     def _inputs(self, step: int, table):
         """(profiles, courses, keys, no-shared-control reference) of ``table``'s trials."""
