@@ -75,6 +75,7 @@ def profile(batch: int, seconds: float, top: int, program: str = "loop") -> None
     from bench.run import gradient_programs, loop_program
     if program == "loop":
         _, _, fn, inputs = loop_program("reduced", batch, seconds)
+        fn = jax.jit(fn)   # under a trace the rollout is the one-device program on the whole batch
     else:   # the smooth objective ("value") or its gradient ("forward", "reverse"), as bench times them
         fns, z = gradient_programs(batch, seconds)
         fn, inputs = fns[program], (z,)
