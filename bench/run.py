@@ -213,7 +213,23 @@ def gradient_programs(batch: int = 128, seconds: float = 2.0):
             "reverse": jax.jit(jax.grad(lambda zz: value(zz, cfg_rev))), "exact": jax.jit(exact)}, z
 
 
-def gradient_ratio(batch: int = 128, seconds: float = 2.0) -> dict:
+def _time_in_turns(programs: dict, rounds: int) -> dict:
+    """``{name: (best seconds, output)}`` of each ``(fn, args)``: all compiled first, then
+    timed in turns, one call of each per round, each one's best of ``rounds``. On a shared,
+    noisy machine a slow spell then costs every program alike instead of the one that ran
+    in it (timed one after another, the same programs gave a gradient ratio of 6.2x in one
+    run and 3.4x to 3.7x in the next ones, session 10)."""
+    outs = {k: jax.block_until_ready(fn(*a)) for k, (fn, a) in programs.items()}
+    best = {k: float("inf") for k in programs}
+    for _ in range(rounds):
+        for k, (fn, a) in programs.items():
+            t0 = time.perf_counter()
+            jax.block_until_ready(fn(*a))
+            best[k] = min(best[k], time.perf_counter() - t0)
+    return {k: (best[k], outs[k]) for k in programs}
+
+
+def gradient_ratio(batch: int = 128, seconds: float = 2.0, rounds: int = 3) -> dict:
     """Cost of the gradient of the smooth objective over 5 parameters, as a multiple of one
     evaluation of the same objective (the same smooth, fixed-length loop at the same traced
     temperature, the same batch and horizon; compile time apart), in forward mode (jacfwd:
@@ -221,15 +237,15 @@ def gradient_ratio(batch: int = 128, seconds: float = 2.0) -> dict:
     period, ``SimConfig(remat=True)``: the backward pass keeps only the period carries).
     Also the same gradient over one evaluation of the exact objective with early exit, the
     loop ``pure-jax evaluate`` and the tuner's monitor run (``exact_eval_*``). Each program is
-    one ``jit``, so all of them run on one device (the tuner gives each device its share)."""
+    one ``jit``, so all of them run on one device (the tuner gives each device its share).
+    The programs are timed in turns, each one's best of ``rounds`` (:func:`_time_in_turns`)."""
     from pure_jax import params as P
     fns, z = gradient_programs(batch, seconds)
     # design.md: measure forward and reverse mode, check they agree, report the cheaper one.
     # (Reverse mode without remat measured ~39x on this machine: every tick's residuals stored.)
-    _, t_f, _ = _time(fns["value"], z, repeats=2)
-    _, t_e, _ = _time(fns["exact"], z, repeats=2)
-    _, t_fwd, g_fwd = _time(fns["forward"], z, repeats=2)
-    _, t_rev, g_rev = _time(fns["reverse"], z, repeats=2)
+    timed = _time_in_turns({k: (fn, (z,)) for k, fn in fns.items()}, rounds)
+    t_f, t_e, t_fwd, t_rev = (timed[k][0] for k in ("value", "exact", "forward", "reverse"))
+    g_fwd, g_rev = timed["forward"][1], timed["reverse"][1]
     agree = float(jnp.max(jnp.abs(g_fwd - g_rev)) / (jnp.max(jnp.abs(g_fwd)) + 1e-30))
     best = "forward (jacfwd)" if t_fwd <= t_rev else "reverse (grad, remat per scan period)"
     t_g = min(t_fwd, t_rev)
@@ -238,7 +254,8 @@ def gradient_ratio(batch: int = 128, seconds: float = 2.0) -> dict:
             "exact_eval_gradient_cost_ratio": t_g / t_e, "exact_eval_s": t_e,
             "forward_reverse_max_rel_diff": agree, "eval_s": t_f,
             "grad_s": t_g, "batch": batch, "params": len(P.DEFAULT_TUNED), "mode": best,
-            "controller": "smooth form alone (smooth_only), temperature 0.5 traced"}
+            "controller": "smooth form alone (smooth_only), temperature 0.5 traced",
+            "timing": f"in turns, each one's best of {rounds}"}
 
 
 def matmul_peak_flops() -> float:
