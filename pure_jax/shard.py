@@ -19,6 +19,7 @@ in trial order.
 from __future__ import annotations
 
 import jax
+import jax.numpy as jnp
 import numpy as np
 
 
@@ -49,23 +50,45 @@ def over_devices(fn, shared, batched):
     with every array of one or more axes cut to device i's share (:func:`device_shares`) of
     its leading (trial) axis; ``shared``, and the 0-d arrays and numbers of ``batched``, go
     whole to every device. Every call is dispatched before any result is awaited, so the
-    devices run at once; the outputs stay on their devices, in device order. With one device,
-    or under a trace, this is ``[fn(*shared, *batched)]``."""
+    devices run at once; the outputs stay on their devices, in device order. Under a trace,
+    or with one device and other than one trial, this is ``[fn(*shared, *batched)]``.
+
+    A batch of one trial is compiled otherwise than a batch of several (XLA drops the size-1
+    axis, and a trial's figures and forward-mode tangents then round otherwise in the last
+    bits: seen in one physics step, 1e-7 relative, and in the tuner's forward-mode gradient
+    with a process of one trial), so a share of one trial runs as two copies of it and its
+    outputs' leading axes are cut back to one: every trial then gets what it gets in any
+    batch of two or more, whatever the split over devices and processes."""
     leaves = jax.tree_util.tree_leaves((shared, batched))
-    if n_local() < 2 or any(isinstance(x, jax.core.Tracer) for x in leaves):
+    if any(isinstance(x, jax.core.Tracer) for x in leaves):
         return [fn(*shared, *batched)]
-    n = next(int(np.shape(x)[0]) for x in jax.tree_util.tree_leaves(batched) if np.ndim(x) > 0)
+    sizes = [int(np.shape(x)[0]) for x in jax.tree_util.tree_leaves(batched) if np.ndim(x) > 0]
+    n = sizes[0] if sizes else 0
+    if n_local() < 2:
+        if n != 1:
+            return [fn(*shared, *batched)]
+        parts, devs = [slice(0, 1)], [None]
+    else:
+        parts, devs = device_shares(n), jax.local_devices()
     # Every share is cut and placed before any call: a cut of an array that lies on device 0
     # runs on device 0, and would otherwise wait there behind device 0's rollout.
     calls = []
-    for dev, part in zip(jax.local_devices(), device_shares(n)):
-        def put(x, cut=False, dev=dev, part=part):
+    for dev, part in zip(devs, parts):
+        pad = part.stop - part.start == 1
+
+        def put(x, cut=False, dev=dev, part=part, pad=pad):
             if not isinstance(x, (np.ndarray, jax.Array)):
                 return x
-            return jax.device_put(x[part] if cut and np.ndim(x) > 0 else x, dev)
-        calls.append((jax.tree_util.tree_map(put, shared), jax.tree_util.tree_map(lambda x: put(x, cut=True), batched)))
-    jax.block_until_ready(calls)
-    return [fn(*mine_shared, *mine) for mine_shared, mine in calls]
+            if cut and np.ndim(x) > 0:
+                x = x[part]
+                if pad:
+                    x = jnp.concatenate([x, x]) if isinstance(x, jax.Array) else np.concatenate([x, x])
+            return x if dev is None else jax.device_put(x, dev)
+        calls.append((pad, jax.tree_util.tree_map(put, shared),
+                      jax.tree_util.tree_map(lambda x: put(x, cut=True), batched)))
+    jax.block_until_ready([c[1:] for c in calls])
+    first = lambda out: jax.tree_util.tree_map(lambda y: y[:1] if np.ndim(y) > 0 else y, out)
+    return [first(fn(*mine_shared, *mine)) if pad else fn(*mine_shared, *mine) for pad, mine_shared, mine in calls]
 
 
 def concat(outs):

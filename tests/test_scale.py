@@ -70,15 +70,12 @@ TUNE_SCRIPT = os.path.join(os.path.dirname(__file__), "scripts", "multiprocess_t
 
 def test_the_tuners_objective_and_gradient_over_two_processes_of_two_devices_agree_with_one(tmp_path):
     """Two processes with two devices each run their share of the trials (3 split 2 + 1 between
-    the processes, the 2 again 1 + 1 between the first one's devices); every trial's terms are
-    gathered and added up in trial order, so the CMA-ES fitnesses and the smooth and exact
-    objectives are one device's, bit for bit. The gradient is held to 1e-5 relative and its
-    sign: a forward-mode program's tangents of a trial still round differently in the last
-    bits for another batch shape (seen: 1.8e-6 relative, 3 trials against 1 + 1 + 1; not
-    traced yet: a suspect is the tangents' small batched matrix products, whose lowering may
-    depend on the shape). One run of three processes (the two of two devices and the
-    reference) covers the device split and the process split at about 4/5 of the time of
-    four processes."""
+    the processes, the 2 again 1 + 1 between the first one's devices); every trial's terms and
+    forward-mode gradient rows are gathered and added up in trial order, so the CMA-ES
+    fitnesses, the smooth and exact objectives and the gradient are one device's, bit for bit.
+    (Before shard.over_devices ran a lone trial as two copies, the gradient differed by 1.8e-6
+    relative here: a batch of one compiles otherwise.) One run of three processes covers the
+    device split and the process split at about 4/5 of the time of four processes."""
     def run(args, env_extra=None):
         env = {k: v for k, v in os.environ.items() if k != "XLA_FLAGS"}
         env.update(env_extra or {})
@@ -95,10 +92,8 @@ def test_the_tuners_objective_and_gradient_over_two_processes_of_two_devices_agr
     for path in paths[:2]:
         multi = dict(np.load(path))
         assert int(multi["processes"]) == 2 and int(multi["devices"]) == 2
-        for k in ("fit", "ci", "value", "exact", "ci_g"):
+        for k in ("fit", "ci", "value", "grad", "exact", "ci_g"):
             np.testing.assert_array_equal(multi[k], one[k], err_msg=k)
-        np.testing.assert_allclose(multi["grad"], one["grad"], rtol=1e-5, atol=0, err_msg="grad")
-        assert np.all(np.sign(multi["grad"]) == np.sign(one["grad"]))
 
 
 def test_a_trials_figures_do_not_depend_on_the_trials_beside_it():
@@ -107,7 +102,7 @@ def test_a_trials_figures_do_not_depend_on_the_trials_beside_it():
     adds in an order that depends on the batch (840 trials x 6 route segments, x 5 speed
     limits, x 72 boxes are all past 4096, 8 trials are not): such sums are reductions.sum.
     (Before, the route length differed in every trial, and a few trials' intrusiveness,
-    oscillation and peak speed.)"""
+    oscillation and peak speed.) A trial alone gets the same figures too."""
     import jax
     import jax.numpy as jnp
     from optimise import trials
@@ -126,3 +121,6 @@ def test_a_trials_figures_do_not_depend_on_the_trials_beside_it():
     every = run(*inputs)
     first = run(*jax.tree_util.tree_map(lambda x: x[:8], inputs))
     _assert_same({k: v[:8] for k, v in every.items()}, first)
+    # and one trial alone (run as two copies of it: XLA compiles a batch of one otherwise)
+    lone = run(*jax.tree_util.tree_map(lambda x: x[5:6], inputs))
+    _assert_same({k: v[5:6] for k, v in every.items()}, lone)
