@@ -53,12 +53,12 @@ def over_devices(fn, shared, batched):
     devices run at once; the outputs stay on their devices, in device order. Under a trace,
     or with one device and other than one trial, this is ``[fn(*shared, *batched)]``.
 
-    A batch of one trial is compiled otherwise than a batch of several (XLA drops the size-1
-    axis, and a trial's figures and forward-mode tangents then round otherwise in the last
-    bits: seen in one physics step, 1e-7 relative, and in the tuner's forward-mode gradient
-    with a process of one trial), so a share of one trial runs as two copies of it and its
-    outputs' leading axes are cut back to one: every trial then gets what it gets in any
-    batch of two or more, whatever the split over devices and processes."""
+    A trial run alone rounds otherwise in the last bits than in a batch of two or more (its
+    figures and its forward-mode tangents: 1e-7 relative seen in one physics step, 1.8e-6 in
+    the tuner's gradient with a process of one trial; presumably XLA compiles the size-1 axis
+    away), while batches of two and more agree. So a share of one trial runs as two copies of
+    it and its outputs' leading axes are cut back to one: every trial then gets what it gets
+    in any batch of two or more, whatever the split over devices and processes."""
     leaves = jax.tree_util.tree_leaves((shared, batched))
     if any(isinstance(x, jax.core.Tracer) for x in leaves):
         return [fn(*shared, *batched)]

@@ -74,7 +74,7 @@ def test_the_tuners_objective_and_gradient_over_two_processes_of_two_devices_agr
     forward-mode gradient rows are gathered and added up in trial order, so the CMA-ES
     fitnesses, the smooth and exact objectives and the gradient are one device's, bit for bit.
     (Before shard.over_devices ran a lone trial as two copies, the gradient differed by 1.8e-6
-    relative here: a batch of one compiles otherwise.) One run of three processes covers the
+    relative here: a trial alone rounds otherwise.) One run of three processes covers the
     device split and the process split at about 4/5 of the time of four processes."""
     def run(args, env_extra=None):
         env = {k: v for k, v in os.environ.items() if k != "XLA_FLAGS"}
@@ -121,6 +121,6 @@ def test_a_trials_figures_do_not_depend_on_the_trials_beside_it():
     every = run(*inputs)
     first = run(*jax.tree_util.tree_map(lambda x: x[:8], inputs))
     _assert_same({k: v[:8] for k, v in every.items()}, first)
-    # and one trial alone (run as two copies of it: XLA compiles a batch of one otherwise)
+    # and one trial alone (run as two copies of it: a batch of one rounds otherwise)
     lone = run(*jax.tree_util.tree_map(lambda x: x[5:6], inputs))
     _assert_same({k: v[5:6] for k, v in every.items()}, lone)
