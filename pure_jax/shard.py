@@ -58,7 +58,9 @@ def over_devices(fn, shared, batched):
     the tuner's gradient with a process of one trial; presumably XLA compiles the size-1 axis
     away), while batches of two and more agree. So a share of one trial runs as two copies of
     it and its outputs' leading axes are cut back to one: every trial then gets what it gets
-    in any batch of two or more, whatever the split over devices and processes."""
+    in any batch of two or more, whatever the split over devices and processes. (So ``fn``'s
+    outputs must be per trial along their leading axis; a 0-d output, such as a sum over the
+    batch, would count the copy.)"""
     leaves = jax.tree_util.tree_leaves((shared, batched))
     if any(isinstance(x, jax.core.Tracer) for x in leaves):
         return [fn(*shared, *batched)]

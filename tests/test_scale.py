@@ -124,3 +124,27 @@ def test_a_trials_figures_do_not_depend_on_the_trials_beside_it():
     # and one trial alone (run as two copies of it: a batch of one rounds otherwise)
     lone = run(*jax.tree_util.tree_map(lambda x: x[5:6], inputs))
     _assert_same({k: v[5:6] for k, v in every.items()}, lone)
+
+
+def test_over_devices_runs_a_lone_trial_as_two_copies_and_keeps_one():
+    """The contract behind the exact lone trial: fn sees the trial twice, the caller gets it once;
+    batches of two or more (and shared arguments) go to fn as they are."""
+    import jax.numpy as jnp
+    from pure_jax import shard
+    seen = []
+
+    def fn(scale, x, key):
+        seen.append((x.shape, key.shape))
+        return x * scale, x[:, 0] + key
+
+    x = np.arange(6.0).reshape(2, 3)
+    y, first = shard.concat(shard.over_devices(fn, (2.0,), (jnp.asarray(x[1:]), np.array([5.0]))))
+    assert seen == [((2, 3), (2,))]
+    np.testing.assert_array_equal(y, 2.0 * x[1:])
+    np.testing.assert_array_equal(first, [8.0])
+    seen.clear()
+    y, first = shard.concat(shard.over_devices(fn, (2.0,), (jnp.asarray(x), np.array([5.0, 6.0]))))
+    # one device: the two trials as they are; two devices: each one's lone trial twice
+    assert seen and all(shapes == ((2, 3), (2,)) for shapes in seen)
+    np.testing.assert_array_equal(y, 2.0 * x)
+    np.testing.assert_array_equal(first, [5.0, 9.0])
