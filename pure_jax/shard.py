@@ -62,20 +62,14 @@ def over_devices(fn, shared, batched):
     outputs must be per trial along their leading axis; a 0-d output, such as a sum over the
     batch, would count the copy.)"""
     leaves = jax.tree_util.tree_leaves((shared, batched))
-    if any(isinstance(x, jax.core.Tracer) for x in leaves):
-        return [fn(*shared, *batched)]
     sizes = [int(np.shape(x)[0]) for x in jax.tree_util.tree_leaves(batched) if np.ndim(x) > 0]
     n = sizes[0] if sizes else 0
-    if n_local() < 2:
-        if n != 1:
-            return [fn(*shared, *batched)]
-        parts, devs = [slice(0, 1)], [None]
-    else:
-        parts, devs = device_shares(n), jax.local_devices()
+    if any(isinstance(x, jax.core.Tracer) for x in leaves) or (n_local() < 2 and n != 1):
+        return [fn(*shared, *batched)]
     # Every share is cut and placed before any call: a cut of an array that lies on device 0
     # runs on device 0, and would otherwise wait there behind device 0's rollout.
     calls = []
-    for dev, part in zip(devs, parts):
+    for dev, part in zip(jax.local_devices(), device_shares(n)):
         pad = part.stop - part.start == 1
 
         def put(x, cut=False, dev=dev, part=part, pad=pad):
@@ -85,7 +79,7 @@ def over_devices(fn, shared, batched):
                 x = x[part]
                 if pad:
                     x = jnp.concatenate([x, x]) if isinstance(x, jax.Array) else np.concatenate([x, x])
-            return x if dev is None else jax.device_put(x, dev)
+            return jax.device_put(x, dev)
         calls.append((pad, jax.tree_util.tree_map(put, shared),
                       jax.tree_util.tree_map(lambda x: put(x, cut=True), batched)))
     jax.block_until_ready([c[1:] for c in calls])
