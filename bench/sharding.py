@@ -7,16 +7,9 @@ from __future__ import annotations
 
 import argparse
 import json
-import time
 
 import jax
 import numpy as np
-
-
-def _seconds(fn, *args) -> float:
-    t0 = time.perf_counter()
-    jax.block_until_ready(fn(*args))
-    return time.perf_counter() - t0
 
 
 def main() -> None:
@@ -25,7 +18,7 @@ def main() -> None:
     ap.add_argument("--seconds", type=float, default=1.0)
     ap.add_argument("--repeats", type=int, default=3, help="timed runs of each, in turns (best taken)")
     a = ap.parse_args()
-    from bench.run import _inputs
+    from bench.run import _inputs, _time_in_turns
     from pure_jax import params as P, sim
     cfg = sim.SimConfig(max_seconds=a.seconds, early_exit=False)
     params = P.controller_params()
@@ -37,12 +30,8 @@ def main() -> None:
     many = inputs
     # compile both, then time them in turns, each one's best of --repeats: the machine is
     # shared and noisy, and a slow spell then costs both alike rather than one of them
-    r1 = jax.block_until_ready(one_fn(*one))
-    rn = jax.block_until_ready(fn(*many))
-    t1 = tn = float("inf")
-    for _ in range(a.repeats):
-        t1 = min(t1, _seconds(one_fn, *one))
-        tn = min(tn, _seconds(fn, *many))
+    timed = _time_in_turns({"one": (one_fn, one), "many": (fn, many)}, a.repeats)
+    (t1, r1), (tn, rn) = timed["one"], timed["many"]
     same = all(np.array_equal(np.asarray(x), np.asarray(y), equal_nan=True)
                for x, y in zip(jax.tree_util.tree_leaves(r1), jax.tree_util.tree_leaves(rn)))
     print(json.dumps({"devices": jax.local_device_count(), "one_device_rider_seconds_per_s": a.batch * a.seconds / t1,
