@@ -121,27 +121,43 @@ def _stream_min(dx, dy, cb, sb, ox, oy, hx, hy, mask):
     return jax.lax.fori_loop(0, nc, body, jnp.full(dx.shape, MAX_RANGE, jnp.float32))
 
 
-def _stream_min_normal(dx, dy, cb, sb, ox, oy, hx, hy, mask):
-    """:func:`_stream_min` that also keeps, per beam, the world-frame normal axis of the face
-    the nearest hit enters (the box's x axis (cb, sb) or y axis (-sb, cb)): (t, nx, ny).
-    The pose derivative of a range needs that face (:func:`_scan_pose_jvp`)."""
-    nc, (cb, sb, ox, oy, hx, hy, mask) = _chunked(cb.shape[0], [
+def _face_bits(n_boxes: int) -> int:
+    """Low bits of a range's float32 pattern that :func:`_stream_face` gives to the face id
+    (box index * 2 + entered through an x face) of ``n_boxes`` boxes, padded to whole chunks."""
+    n_ids = 2 * _CHUNK * -(-n_boxes // _CHUNK)
+    return max(1, (n_ids - 1).bit_length())
+
+
+def _stream_face(dx, dy, cb, sb, ox, oy, hx, hy, mask):
+    """Per beam, the face the nearest hit enters, as (box index, through an x face): (N,) int32
+    and (N,) bool. The pose derivative of a range needs that face (:func:`_scan_pose_jvp`).
+
+    One running minimum of an int32 key per beam: the hit distance's float32 bit pattern
+    (non-negative floats order as their patterns do) with its lowest bits replaced by the face
+    id. So the face is the nearest hit's, up to hits within 2^-(23 - bits) relative of it
+    (bits = :func:`_face_bits`, 7 for 56 boxes: 1.5e-5), where the lower id wins: only faces
+    meeting at the hit point (a corner, abutting boxes) are that close. A single accumulator
+    keeps the loop one fused pass: carrying the range and the face's normal (three arrays,
+    selects) took 4.2 ms against the plain scan's 1.1 ms (batch 128, 56 boxes, session 11), this
+    key 1.1 ms. Beams that hit nothing get some face; their range (``MAX_RANGE``) has no
+    derivative."""
+    nb = cb.shape[0]
+    bits = _face_bits(nb)
+    nc, (cb, sb, ox, oy, hx, hy, mask) = _chunked(nb, [
         (cb, 1.0), (sb, 0.0), (ox, 0.0), (oy, 0.0), (hx, 0.0), (hy, 0.0), (mask, False)])
+    high = jnp.int32(~((1 << bits) - 1))
 
-    def body(i, acc):
-        t, nx, ny = acc
+    def body(i, key):
         for j in range(_CHUNK):
-            c, s = cb[i, j], sb[i, j]
-            tj, later_x = _slab(dx, dy, c, s, ox[i, j], oy[i, j], hx[i, j], hy[i, j], mask[i, j], MAX_RANGE,
-                                face=True)
-            better = tj < t
-            t = jnp.where(better, tj, t)
-            nx = jnp.where(better, jnp.where(later_x, c, -s), nx)
-            ny = jnp.where(better, jnp.where(later_x, s, c), ny)
-        return t, nx, ny
+            tj, later_x = _slab(dx, dy, cb[i, j], sb[i, j], ox[i, j], oy[i, j], hx[i, j], hy[i, j], mask[i, j],
+                                jnp.inf, face=True)
+            fid = (i * _CHUNK + j) * 2 + later_x.astype(jnp.int32)
+            key = jnp.minimum(key, (jax.lax.bitcast_convert_type(tj, jnp.int32) & high) | fid)
+        return key
 
-    full = lambda v: jnp.full(dx.shape, v, jnp.float32)
-    return jax.lax.fori_loop(0, nc, body, (full(MAX_RANGE), full(1.0), full(0.0)))
+    key = jax.lax.fori_loop(0, nc, body, jnp.full(dx.shape, jnp.iinfo(jnp.int32).max, jnp.int32))
+    fid = key & ((1 << bits) - 1)
+    return fid >> 1, (fid & 1) == 1
 
 
 def _dirs(pose, angles):
@@ -154,18 +170,24 @@ def _dirs(pose, angles):
     return cy * ca - sy * sa, sy * ca + cy * sa
 
 
-def _scan_arrays(pose, center, half, yaw, mask, angles, normal=False):
-    """The scan from the boxes' arrays: (ranges, or (ranges, face normal x, y) with ``normal``),
-    and the beams' world directions (dx, dy)."""
+def _scan_arrays(pose, center, half, yaw, mask, angles, face=False):
+    """The scan from the boxes' arrays: ranges (N,); with ``face`` also the world-frame normal
+    axis (nx, ny) of the face each beam's nearest hit enters (the box's x axis (cb, sb) or its y
+    axis (-sb, cb), :func:`_stream_face`) and the beams' world directions (dx, dy)."""
     dx, dy = _dirs(pose, angles)
     cb, sb, ox, oy = _frames(center, yaw, pose[:2])
-    stream = _stream_min_normal if normal else _stream_min
-    return stream(dx, dy, cb, sb, ox, oy, half[:, 0], half[:, 1], mask), (dx, dy)
+    args = (dx, dy, cb, sb, ox, oy, half[:, 0], half[:, 1], mask)
+    t = _stream_min(*args)
+    if not face:
+        return t
+    box, x_face = _stream_face(*args)
+    c, s = cb[box], sb[box]
+    return t, (jnp.where(x_face, c, -s), jnp.where(x_face, s, c)), (dx, dy)
 
 
 @jax.custom_jvp
 def _scan_pose(pose, center, half, yaw, mask, angles):
-    return _scan_arrays(pose, center, half, yaw, mask, angles)[0]
+    return _scan_arrays(pose, center, half, yaw, mask, angles)
 
 
 @_scan_pose.defjvp
@@ -174,11 +196,12 @@ def _scan_pose_jvp(primals, tangents):
     enters: with the hit h = p + t d on a face of normal axis n (world), n . h is fixed, so
     dt = -(n . dp + t (n . d_perp) dyaw) / (n . d), d_perp = (-d_y, d_x). Beams that miss (or
     read from inside a box, t = 0) have no derivative. The same values as differentiating the
-    slab arithmetic (tests/test_world_scan.py), at the cost of one scan that keeps the faces
-    whatever the number of tangents (forward mode over 5 parameters carried 5 scans' worth).
+    slab arithmetic (tests/test_world_scan.py), at the cost of one more pass over the boxes that finds the
+    faces (:func:`_stream_face`) whatever the number of tangents (forward mode over 5
+    parameters carried 5 scans' worth).
     The boxes and beam angles are constants here: their tangents are not used (scan stops them)."""
     dpose = tangents[0]
-    (t, nx, ny), (dx, dy) = _scan_arrays(*primals, normal=True)
+    t, (nx, ny), (dx, dy) = _scan_arrays(*primals, face=True)
     nd = nx * dx + ny * dy
     live = (t > 0) & (t < MAX_RANGE) & (jnp.abs(nd) > _TINY)
     inv = jnp.where(live, 1.0 / jnp.where(live, nd, 1.0), 0.0)
