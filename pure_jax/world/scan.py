@@ -122,25 +122,30 @@ def _stream_min(dx, dy, cb, sb, ox, oy, hx, hy, mask):
 
 
 def _face_bits(n_boxes: int) -> int:
-    """Low bits of a range's float32 pattern that :func:`_stream_face` gives to the face id
-    (box index * 2 + entered through an x face) of ``n_boxes`` boxes, padded to whole chunks."""
+    """Low bits of a float32 pattern that :func:`_stream_face` gives to the face id (box index
+    * 2 + an x face) of ``n_boxes`` boxes, padded to whole chunks (7 for 56 boxes)."""
     n_ids = 2 * _CHUNK * -(-n_boxes // _CHUNK)
     return max(1, (n_ids - 1).bit_length())
 
 
-def _stream_face(dx, dy, cb, sb, ox, oy, hx, hy, mask):
-    """Per beam, the face the nearest hit enters, as (box index, through an x face): (N,) int32
-    and (N,) bool. The pose derivative of a range needs that face (:func:`_scan_pose_jvp`).
+def _stream_face(dx, dy, t, cb, sb, ox, oy, hx, hy, mask):
+    """Per beam, the face its nearest hit (at range ``t``) lies on, as (box index, an x face):
+    (N,) int32 and (N,) bool. The pose derivative of a range needs that face (:func:`_scan_pose_jvp`).
 
-    One running minimum of an int32 key per beam: the hit distance's float32 bit pattern
-    (non-negative floats order as their patterns do) with its lowest bits replaced by the face
-    id. So the face is the nearest hit's, up to hits within 2^-(23 - bits) relative of it
-    (bits = :func:`_face_bits`, 7 for 56 boxes: 1.5e-5), where the lower id wins: only faces
-    meeting at the hit point (a corner, abutting boxes) are that close. A single accumulator
-    keeps the loop one fused pass: carrying the range and the face's normal (three arrays,
-    selects) took 4.2 ms against the plain scan's 1.1 ms (batch 128, 56 boxes, session 11), this
-    key 1.1 ms. Beams that hit nothing get some face; their range (``MAX_RANGE``) has no
-    derivative."""
+    The hit point in each box's frame, o + t d, lies on the box's outline for the box the beam
+    enters: |max(|px| - hx, |py| - hy)| is 0 up to rounding (about 1e-6 m), and the larger of
+    the two terms names the face. One running minimum of an int32 key per beam takes the box
+    where that is least: the term's float32 bit pattern (non-negative floats order as their
+    patterns do) with its lowest bits replaced by the face id (box index * 2 + x face;
+    :func:`_face_bits`). Only faces through the hit point come that close: a corner's two
+    faces, or abutting boxes' faces in one line (the same axis: the same derivative).
+
+    Why this form (measured at batch 128, 56 boxes, session 11): carrying the range and the
+    face's normal through the slab loop (three arrays, selects) took 4.2 ms against the plain
+    scan's 1.1 ms, since XLA:CPU runs a loop of several accumulators as separate passes; one
+    key through the slab arithmetic 1.5 ms; this test of the hit point, about 17 flops a box
+    against the slab's 40, 0.5 ms less. Beams that hit nothing get some face; their range
+    (``MAX_RANGE``) has no derivative."""
     nb = cb.shape[0]
     bits = _face_bits(nb)
     nc, (cb, sb, ox, oy, hx, hy, mask) = _chunked(nb, [
@@ -149,10 +154,12 @@ def _stream_face(dx, dy, cb, sb, ox, oy, hx, hy, mask):
 
     def body(i, key):
         for j in range(_CHUNK):
-            tj, later_x = _slab(dx, dy, cb[i, j], sb[i, j], ox[i, j], oy[i, j], hx[i, j], hy[i, j], mask[i, j],
-                                jnp.inf, face=True)
-            fid = (i * _CHUNK + j) * 2 + later_x.astype(jnp.int32)
-            key = jnp.minimum(key, (jax.lax.bitcast_convert_type(tj, jnp.int32) & high) | fid)
+            c, s = cb[i, j], sb[i, j]
+            qx = jnp.abs(ox[i, j] + t * (dx * c + dy * s)) - hx[i, j]
+            qy = jnp.abs(oy[i, j] + t * (dy * c - dx * s)) - hy[i, j]
+            off = jnp.where(mask[i, j], jnp.abs(jnp.maximum(qx, qy)), jnp.inf)
+            fid = (i * _CHUNK + j) * 2 + (qx >= qy).astype(jnp.int32)
+            key = jnp.minimum(key, (jax.lax.bitcast_convert_type(off, jnp.int32) & high) | fid)
         return key
 
     key = jax.lax.fori_loop(0, nc, body, jnp.full(dx.shape, jnp.iinfo(jnp.int32).max, jnp.int32))
@@ -180,7 +187,7 @@ def _scan_arrays(pose, center, half, yaw, mask, angles, face=False):
     t = _stream_min(*args)
     if not face:
         return t
-    box, x_face = _stream_face(*args)
+    box, x_face = _stream_face(dx, dy, t, *args[2:])
     c, s = cb[box], sb[box]
     return t, (jnp.where(x_face, c, -s), jnp.where(x_face, s, c)), (dx, dy)
 
