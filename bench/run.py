@@ -258,6 +258,33 @@ def gradient_ratio(batch: int = 128, seconds: float = 2.0, rounds: int = 3) -> d
             "timing": f"in turns, each one's best of {rounds}"}
 
 
+def tuner_step_ratio(rounds: int = 3) -> dict:
+    """The default tuning job's own gradient step (``pure-jax tune``'s first step: its riders,
+    courses, horizon and temperature, split over the local devices as the tuner splits it),
+    as a multiple of one evaluation of the same smooth objective on the same trials: what a
+    user's tuning run pays per gradient. Timed in turns, each one's best of ``rounds``."""
+    from optimise import objective, tune
+    from pure_jax import params as P
+    from pure_jax.rider import profile as rider_profile
+    cfg = tune.TuneConfig()
+    names, base = P.DEFAULT_TUNED, P.defaults()
+    profiles = rider_profile.sample_population(jax.random.fold_in(jax.random.key(0), 1), "all", cfg.riders)
+    problem = tune.Problem(cfg, profiles, names, base, objective.GROUP_WEIGHTS["all"], 0)
+    z = np.asarray(tune.from_values(P.complete(base), names))
+    temperature = cfg.temperature0
+    n = len(problem.step_table(0).rider)
+    timed = _time_in_turns({"value": (lambda: problem.smooth_value(z, 0, temperature), ()),
+                            "gradient": (lambda: problem.smooth_value_and_grad(z, 0, temperature), ())}, rounds)
+    t_v, t_g = timed["value"][0], timed["gradient"][0]
+    value_from_gradient = timed["gradient"][1][0]
+    return {"gradient_cost_ratio": t_g / t_v, "eval_s": t_v, "grad_s": t_g, "trials": n,
+            "trials_per_device": -(-n // jax.local_device_count()), "horizon_s": cfg.max_seconds,
+            "temperature": temperature, "params": len(names),
+            "value_rel_diff": abs(value_from_gradient - timed["value"][1]) / max(abs(timed["value"][1]), 1e-30),
+            "timing": f"in turns, each one's best of {rounds}",
+            "what": "tune.Problem.smooth_value_and_grad (forward mode, the tuner's step) over tune.Problem.smooth_value"}
+
+
 def matmul_peak_flops() -> float:
     n = 1024
     a = jnp.ones((n, n), jnp.float32)
@@ -283,6 +310,7 @@ def main(args) -> int:
         steps.append(("mjx", lambda: closed_loop("mjx", max(args.batch // 4, 8), min(args.seconds, 1.0))))
     steps += [("native_mujoco_physics", lambda: native_mujoco(args.seconds)),
               ("gradient", lambda: gradient_ratio(min(args.batch, 128), min(args.seconds, 2.0))),
+              ("tuner_step", tuner_step_ratio),
               ("peak_flops", matmul_peak_flops),
               ("sharding", lambda: sharding_subprocess(args.batch, min(args.seconds, 1.0)))]
     for name, fn in steps:

@@ -195,6 +195,16 @@ class Problem:
         den = max(float(valid.sum()), 1.0)
         return float(total.sum()) / den, jac.sum(0) / den, float(total_exact.sum()) / den, float(ci.mean())
 
+    def smooth_value(self, z, step: int, temperature: float) -> float:
+        """The smooth objective of :meth:`smooth_value_and_grad` alone (no gradient), split
+        over devices and processes the same way."""
+        if not temperature > 0:
+            raise ValueError(f"the smooth objective needs a temperature > 0, got {temperature}")
+        table = self.local(self.step_table(step))
+        run = lambda zz, t, *a: _smooth_value(self.smooth_cfg, self.names, _freeze(self.base), self.w, zz, *a, t)
+        total, valid = self._trial_parts(run, (jnp.asarray(z), jnp.float32(temperature)), step, table, (0, 0))
+        return float(total.sum()) / max(float(valid.sum()), 1.0)
+
     def exact_population(self, zs, step: int):
         """Exact objective (P,) of each candidate in ``zs`` (P, d) on the step's trials
         (``step = MONITOR``: on the monitor batch), and each one's mean Ci (P,), split and
@@ -259,6 +269,17 @@ def _smooth_vg_impl(sim_cfg, names, base, w, z, prof, courses, keys, ref, temper
         return total, (total, valid, total_exact, res["Ci"])
     jac, (total, valid, total_exact, ci) = jax.jacfwd(f, has_aux=True)(z)
     return total, valid, jac, total_exact, ci
+
+
+def _smooth_value_impl(sim_cfg, names, base, w, z, prof, courses, keys, ref, temperature):
+    """:func:`_smooth_vg_impl`'s smooth objective alone, without its gradient: (weighted smooth
+    sum (n,), valid (n,)). What one evaluation of the gradient steps' objective costs
+    (``pure-jax bench``'s tuner-step ratio)."""
+    res = _sc_results(sim_cfg, names, base, z, prof, courses, keys, temperature)
+    return objective.per_trial(objective.smooth_terms(res, ref, w, sim_cfg.max_seconds), w, 1.0 - res["diverged"])
+
+
+_smooth_value = jax.jit(_smooth_value_impl, static_argnums=(0, 1, 2, 3))
 
 
 @functools.lru_cache(maxsize=None)

@@ -84,6 +84,26 @@ def _tiny_cfg():
                                courses_per_step=1, max_seconds=1.0, popsize=4, eval_every=1)
 
 
+def test_smooth_value_is_the_mean_of_the_steps_smooth_terms():
+    """Problem.smooth_value (bench's tuner-step ratio times it against the gradient step):
+    the mean over the step's valid trials of the smooth objective, worked out here from the
+    step's rollouts through objective.combine, and refused at temperature 0."""
+    cfg = _tiny_cfg()
+    prof = rider_profile.sample_population(jax.random.key(1), "mwcu", 2)
+    problem = tune.Problem(cfg, prof, NAMES, P.defaults(), objective.GROUP_WEIGHTS["mwcu"], seed=3)
+    z = jnp.asarray(tune.from_values(P.defaults(), NAMES))
+    got = problem.smooth_value(z, 0, 0.05)
+    table = problem.step_table(0)
+    prof_b, courses_b, keys, ref = problem._inputs(0, table)
+    res = tune._sc_results(problem.smooth_cfg, NAMES, tuple(sorted(P.defaults().items())), z, prof_b, courses_b,
+                           keys, jnp.float32(0.05))
+    want = objective.combine(objective.smooth_terms(res, ref, problem.w, cfg.max_seconds), problem.w,
+                             1.0 - res["diverged"])
+    np.testing.assert_allclose(got, float(want), rtol=1e-5)
+    with pytest.raises(ValueError, match="temperature > 0"):
+        problem.smooth_value(z, 0, 0.0)
+
+
 def test_resume_after_interruption_gives_the_same_parameters(tmp_path, monkeypatch):
     cfg = _tiny_cfg()
     prof = rider_profile.sample_population(jax.random.key(1), "mwcu", 2)
