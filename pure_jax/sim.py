@@ -65,7 +65,7 @@ class SimConfig:
     scan_sigma: float = 0.0        # Gaussian range noise (m)
     scan_dropout: float = 0.0      # probability a beam reads NaN
     early_exit: bool = True        # while_loop that stops when the trial is over (not reverse-differentiable)
-    cull_boxes: int = 56           # boxes the scan tests per scan period (0: every box); see _scan_boxes
+    cull_boxes: int = 40           # boxes the scan tests per scan period (0: every box); see _scan_boxes
     contact_boxes: int = 8         # boxes the contacts and collisions test per scan period (0: every box)
     remat: bool = False            # jax.checkpoint each scan period: reverse mode stores only the period carries
     smooth_only: bool = False      # a traced temperature runs the smooth controller alone (it must be > 0)
@@ -209,10 +209,12 @@ def init_loop(cfg: SimConfig, params: ControllerParams, profile, course, key) ->
 
 
 #: Box culling (closed loop only): margins of the regions that decide which boxes a scan
-#: period keeps. A period lasts scan_every / control_hz s (50 ms); over it the robot's speed
-#: is taken to change by at most SPEED_MARGIN m/s (20 m/s^2) and the robot to move by at
-#: most (speed + SPEED_MARGIN) times the period.
-SPEED_MARGIN = 1.0
+#: period keeps. A period lasts scan_every / control_hz s (50 ms); its regions allow the
+#: robot's speed to rise by up to SPEED_MARGIN m/s over it (5 m/s^2; the largest rise in 128
+#: study trials was 0.094 m/s, session 6) and the robot to move by at most (speed +
+#: SPEED_MARGIN) times the period. The loop checks it: a period whose speed rose by more
+#: counts as a cull miss (``cull_misses``).
+SPEED_MARGIN = 0.25
 #: Control ticks of a period unrolled in the compiled loop (XLA CPU runs straight-line code
 #: faster than a while loop of small kernels).
 _UNROLL_TICKS = 1
@@ -280,20 +282,36 @@ def _scan_boxes(cfg: SimConfig, params, g: _Geo, course, pose, speed):
     onboard.md's tick reads a beam only (a) for the forces, where its padded range is within
     the influence radius thr = dist_thre_upper (|v| / max_speed + 0.5) and its hit lies in the
     front/back (|ry| <= 0.15) or left/right (|rx| <= 0.5) strip, (b) as a spin sample
-    (0.1 < |rx| < 0.4, |ry| <= spin_thre_upper), (c) as the alarm's critical point, which can
-    sound only within alarm_thre_upper * 5 (padded; |usr| <= M, alarm_thre_upper >=
-    alarm_thre_lower). Padding shortens a range by at most max(dist_thre_padding, 0) + 0.1.
-    Each region (strip x disc, disc) is convex in the robot frame and holds the robot centre,
-    so the segment from the robot to any point of one lies inside it: a box that does not
-    meet the regions neither makes nor blocks a hit inside them, and without it a beam whose
-    hit lies outside them reads a range whose hit lies outside too (or 7 m). So the scan of the
-    boxes meeting the (grown) regions gives the controller exactly what the full scan gives
+    (0.1 < |rx| < 0.4, |ry| <= spin_thre_upper), (c) as the alarm's critical point, the beam
+    of least padded range. Padding shortens a range by at most pad = max(dist_thre_padding,
+    0) + 0.1.
+
+    (a, b): each region (strip x disc) is convex in the robot frame and holds the robot
+    centre, so the segment from the robot to any point of one lies inside it: a box that does
+    not meet the regions neither makes nor blocks a hit inside them. A box meets a strip when
+    its centre lies within the strip's half width plus the box's own half extent across it
+    (its support: hx |cos| + hy |sin| of its yaw in the robot frame), and the disc when its
+    bounding circle does (thr with the speed bound over the period, SPEED_MARGIN, which the
+    loop checks).
+
+    (c): the critical beam's raw range is at most R + pad, with R the least range of the
+    culled scan (the least padded range is at most R, and padding takes at most pad). A box
+    left out whose distance from the robot exceeds that reads only beyond it: every beam it
+    could change has a padded range above R, so the critical point and its range are the
+    culled scan's. Nor can a box matter beyond 5 alarm_thre_upper + pad, where the alarm
+    cannot sound (|usr| <= M, alarm_thre_upper >= alarm_thre_lower). So the nearest boxes
+    are kept after the strips' ones, and :func:`_cull_exact` checks after the scan that every
+    box nearer than min(R + pad, that radius) was kept (grown by CULL_MARGIN + 8 sigma of scan
+    noise, as every region).
+
+    So the scan of these boxes gives the controller exactly what the full scan gives
     (formats.md: "a faster scan may skip what cannot change the controller's output"); only
-    beams the controller ignores may read differently. Kept: the ``cfg.cull_boxes`` nearest
-    boxes among those whose bounding circle meets a region (grown by CULL_MARGIN + 8 sigma of
-    scan noise, thr with the speed bound over the period), then the nearest others. Returns
-    (indices (k,), exact ()): ``exact`` is False where more than k boxes meet the regions
-    (tests/test_cull.py checks it holds on study courses and that the results are unchanged).
+    beams the controller ignores may read differently. Kept: the ``cfg.cull_boxes`` boxes,
+    those meeting the strips first, then the nearest (by the distance of their bounding
+    circle, which no point of a box is nearer than). Returns (indices (k,), strip (B,): the
+    boxes meeting the strips, near (B,): those distances, inf for padding boxes), for
+    :func:`_cull_exact`; tests/test_cull.py checks the cull is exact on study courses and that
+    the results are unchanged.
     """
     k = cfg.cull_boxes
     rel = course.box_center - pose[:2]
@@ -301,20 +319,46 @@ def _scan_boxes(cfg: SimConfig, params, g: _Geo, course, pose, speed):
     bx = cy * rel[:, 0] + sy * rel[:, 1]
     by = -sy * rel[:, 0] + cy * rel[:, 1]
     d = jnp.sqrt(bx * bx + by * by)
-    m = CULL_MARGIN + 8.0 * cfg.scan_sigma
-    pad = jnp.maximum(params.dist_thre_padding, 0.0) + papf.controller.PAD_FRONT_EXTRA
+    m = _cull_margin(cfg)
     v = speed + SPEED_MARGIN
-    r_force = jnp.maximum(params.dist_thre_upper, 0.0) * (v / params.max_speed + 0.5) + pad
+    r_force = jnp.maximum(params.dist_thre_upper, 0.0) * (v / params.max_speed + 0.5) + _pad_max(params)
     r_spin = jnp.sqrt(papf.controller.SPIN_RX[1] ** 2 + jnp.maximum(params.spin_thre_upper, 0.0) ** 2)
     r_strip = jnp.maximum(r_force, r_spin) + m
-    r_alarm = 5.0 * jnp.maximum(params.alarm_thre_upper, 0.0) + pad + m
-    rho = g.box_rho
-    in_fb = jnp.abs(by) <= papf.controller.FB_STRIP + m + rho
-    in_lr = jnp.abs(bx) <= papf.controller.LR_STRIP + m + rho
-    keep = course.box_mask & ((d <= r_alarm + rho) | ((d <= r_strip + rho) & (in_fb | in_lr)))
-    score = jnp.where(keep, d, jnp.where(course.box_mask, d + 1e4, 1e5))
+    # each box's half extent along the robot's x and y axes
+    cos_rel = jnp.abs(g.box_c * cy + g.box_s * sy)
+    sin_rel = jnp.abs(g.box_s * cy - g.box_c * sy)
+    hx, hy = course.box_half[:, 0], course.box_half[:, 1]
+    in_fb = jnp.abs(by) <= papf.controller.FB_STRIP + m + hx * sin_rel + hy * cos_rel
+    in_lr = jnp.abs(bx) <= papf.controller.LR_STRIP + m + hx * cos_rel + hy * sin_rel
+    near = d - g.box_rho        # no point of a box lies nearer the robot (its bounding circle)
+    strip = course.box_mask & (near <= r_strip) & (in_fb | in_lr)
+    score = jnp.where(strip, near - 1e4, jnp.where(course.box_mask, near, 1e5))
+    # (only the indices of top_k: taking its values, or gathering by its indices here, made
+    # this selection 2.3x slower on XLA:CPU, session 11)
     _, idx = jax.lax.top_k(-score, k)
-    return idx, jnp.sum(keep) <= k
+    return idx, strip, jnp.where(course.box_mask, near, jnp.inf)
+
+
+def _cull_margin(cfg: SimConfig):
+    return CULL_MARGIN + 8.0 * cfg.scan_sigma
+
+
+def _pad_max(params):
+    return jnp.maximum(params.dist_thre_padding, 0.0) + papf.controller.PAD_FRONT_EXTRA
+
+
+def _cull_exact(cfg: SimConfig, params, strip, near, ranges):
+    """Whether a culled scan (``ranges``, before noise) gives the controller what the full
+    scan gives: the cull (:func:`_scan_boxes`) kept every box meeting the strips and every box
+    within reach of the alarm's critical point (nearer than min(R + pad, 5 alarm_thre_upper
+    + pad), R the least culled range, grown by the margin). Those rank first, so it kept them
+    all when there are at most ``cfg.cull_boxes`` of them. (The period's speed bound is
+    checked after its ticks.)"""
+    m = _cull_margin(cfg)
+    pad = _pad_max(params)
+    r_alarm = 5.0 * jnp.maximum(params.alarm_thre_upper, 0.0) + pad + m
+    reach = jnp.minimum(jnp.min(ranges) + pad + m, r_alarm)
+    return jnp.sum(strip | (near <= reach)) <= cfg.cull_boxes
 
 
 def _contact_boxes(cfg: SimConfig, g: _Geo, course, pos, speed):
@@ -369,7 +413,7 @@ _PER_BOX = ("klass", "in_contact", "closed", "clear_time", "peak_depth", "peak_s
 
 def _control_tick(cfg: SimConfig, params, mode, temperature, profile, course, g, boxes, features, tes, body,
                   plan, carry, draw):
-    s, sub = carry
+    s, sub, top_speed = carry
     # sub: the collision state of the period's contact boxes (None: every box); plan: the
     # rider's plan of the period; draw: (2,) normal numbers for this tick's torso noise
     backend = get_backend(cfg.backend)
@@ -430,7 +474,10 @@ def _control_tick(cfg: SimConfig, params, mode, temperature, profile, course, g,
     # Each part keeps the dtype it started with (modules may fix float32 for their state).
     new = jax.tree_util.tree_map(lambda n, o: n.astype(o.dtype), new, s)
     # A trial that is over stays as it ended: nothing after the end counts.
-    return _tree_where(s.done, (s, sub), (new, new_sub))
+    # the period's top speed while the trial runs, for the culls' speed bound (a check: no derivative)
+    top_speed = jnp.where(s.done, top_speed, jnp.maximum(top_speed, jax.lax.stop_gradient(speed).astype(top_speed.dtype)))
+    s, sub = _tree_where(s.done, (s, sub), (new, new_sub))
+    return s, sub, top_speed
 
 
 @functools.lru_cache(maxsize=None)
@@ -451,11 +498,15 @@ def _scan_period(cfg: SimConfig, params, mode, temperature, profile, course, tes
     nb = course.box_mask.shape[0]
     scan_course = course
     exact = jnp.bool_(True)   # the cull keeps every box that matters (else counted: cull_misses)
-    if 0 < cfg.cull_boxes < nb:
-        idx, exact = _scan_boxes(cfg, params, g, course, pose3, speed)
+    culled = 0 < cfg.cull_boxes < nb
+    contacts_culled = 0 < cfg.contact_boxes < nb
+    if culled:
+        idx, strip, near = _scan_boxes(cfg, params, g, course, pose3, speed)
         scan_course = course._replace(box_center=course.box_center[idx], box_half=course.box_half[idx],
                                       box_yaw=course.box_yaw[idx], box_mask=course.box_mask[idx])
     ranges = world_scan.scan(scan_course, pose3, angles)
+    if culled:
+        exact = _cull_exact(cfg, params, strip, near, jax.lax.stop_gradient(ranges))
     if cfg.scan_sigma > 0 or cfg.scan_dropout > 0:
         ranges = world_scan.add_noise(k_noise, ranges, cfg.scan_sigma, cfg.scan_dropout)
     # the smooth controller's scan-only terms too, once per period (at the ticks' temperature);
@@ -463,7 +514,7 @@ def _scan_period(cfg: SimConfig, params, mode, temperature, profile, course, tes
     split = None if cfg.smooth_only else _strip_split(cfg.n_beams)
     features = papf.prepare_scan(params, ranges, angles, temperature, split)
     s = s._replace(ranges=ranges.astype(s.ranges.dtype), key=key)
-    if 0 < cfg.contact_boxes < nb:
+    if contacts_culled:
         cidx, contacts_exact = _contact_boxes(cfg, g, course, pose.pos, speed)
         exact = exact & contacts_exact
         boxes = _Boxes(course.box_center[cidx], course.box_half[cidx], g.box_c[cidx], g.box_s[cidx],
@@ -475,13 +526,18 @@ def _scan_period(cfg: SimConfig, params, mode, temperature, profile, course, tes
     # the rider plans once per period (looks ahead, steers, picks a speed and a heading) from
     # what they see at its start, and acts on the plan every tick
     rider, plan = behaviour.plan(profile, s.rider, pose, course, params.max_speed, tes)
-    s = s._replace(rider=_tree_where(s.done, s.rider, rider),
-                   cull_misses=s.cull_misses + (~s.done & ~exact).astype(s.cull_misses.dtype))
+    s = s._replace(rider=_tree_where(s.done, s.rider, rider))
     draws = jax.random.normal(k_rider, (cfg.scan_every, 2), jnp.float32)
     tick = functools.partial(_control_tick, cfg, params, mode, temperature, profile, course, g, boxes, features,
                              tes, body, plan)
     ticks_before = s.acc.active_ticks
-    (s, sub), _ = jax.lax.scan(lambda c, z: (tick(c, z), None), (s, sub), draws, unroll=_UNROLL_TICKS)
+    was_done = s.done
+    speed = jax.lax.stop_gradient(speed)
+    (s, sub, top_speed), _ = jax.lax.scan(lambda c, z: (tick(c, z), None), (s, sub, speed), draws,
+                                          unroll=_UNROLL_TICKS)
+    if culled or contacts_culled:   # both culls assume the period's speed bound
+        exact = exact & (top_speed <= speed + SPEED_MARGIN)
+    s = s._replace(cull_misses=s.cull_misses + (~was_done & ~exact).astype(s.cull_misses.dtype))
     if sub is not None:
         # the boxes out of reach, over the period's active ticks at once (no contact can start
         # on them: the clock of an episode that ended runs on; the period's contact boxes

@@ -33,11 +33,13 @@ def _compare(cfg, course, poses, speeds, usr, odom_dir):
     g = sim._geometry(course)
 
     def one(pose, speed, u, od):
-        idx, exact = sim._scan_boxes(cfg, params, g, course, pose, speed)
+        idx, strip, near = sim._scan_boxes(cfg, params, g, course, pose, speed)
         sub = course._replace(box_center=course.box_center[idx], box_half=course.box_half[idx],
                               box_yaw=course.box_yaw[idx], box_mask=course.box_mask[idx])
+        culled = world_scan.scan(sub, pose, ANGLES)
+        exact = sim._cull_exact(cfg, params, strip, near, culled)
         full = papf.prepare_scan(params, world_scan.scan(course, pose, ANGLES), ANGLES)
-        cull = papf.prepare_scan(params, world_scan.scan(sub, pose, ANGLES), ANGLES)
+        cull = papf.prepare_scan(params, culled, ANGLES)
         # any speed the period can reach (the cull's speed bound), any rider command
         odom = od * (speed + sim.SPEED_MARGIN * jnp.abs(od[0]))
         tick = lambda f: papf.tick_prepared(params, papf.init_state(), f, u, odom, sim.MODE_SC)[1]
