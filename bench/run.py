@@ -77,14 +77,15 @@ def loop_program(backend: str, batch: int, seconds: float, n_beams: int = 360):
 def closed_loop(backend: str, batch: int, seconds: float, n_beams: int = 360) -> dict:
     cfg, params, fn, inputs = loop_program(backend, batch, seconds, n_beams)
     first, best, _ = _time(fn, *inputs)
-    flops = None
+    flops, flops_error = None, None
     try:
         flops = loop_flops_per_rider_second(cfg, params, inputs)
-    except Exception:  # noqa: BLE001 - cost analysis is best effort
-        pass
+    except Exception as e:  # noqa: BLE001 - cost analysis is best effort, but say why it failed
+        flops_error = f"{type(e).__name__}: {e}"
     return {"rider_seconds_per_s": batch * seconds / best, "batch": batch, "beams": n_beams,
             "scan_hz": cfg.control_hz / cfg.scan_every, "control_hz": cfg.control_hz, "sim_seconds": seconds,
             "wall_s": best, "compile_s": max(first - best, 0.0), "flops_per_rider_second": flops,
+            **({"flops_error": flops_error} if flops_error else {}),
             "cull_boxes": cfg.cull_boxes, "contact_boxes": cfg.contact_boxes, "devices": jax.local_device_count(),
             "rider_plan_hz": cfg.control_hz / cfg.scan_every}
 
@@ -139,7 +140,7 @@ def loop_flops_per_rider_second(cfg, params, inputs) -> float:
 
     def tick(pr, c, g, b, f, t, bd, m, pl, st, sb, z):
         f = f if f.split is None else f._replace(split=f.split._replace(ok=ok))
-        return sim._control_tick(cfg, params, m, 0.0, pr, c, g, b, f, t, bd, pl, (st, sb), z)
+        return sim._control_tick(cfg, params, m, 0.0, pr, c, g, b, f, t, bd, pl, (st, sb, jnp.zeros((), jnp.float32)), z)
     # a control tick, plus the rider's plan's share (once per scan period)
     f_tick = _flops(jax.vmap(tick), prof, course, geo, boxes, feat, tes, body, mode, plans, s0, sub, draws)
     f_tick += _flops(jax.vmap(plan_fn), prof, s0.rider, obs, course, tes) / cfg.scan_every

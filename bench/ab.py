@@ -1,0 +1,98 @@
+"""Two source trees timed in turns: the same programs, compiled once in each, one call of each per round.
+
+``python -m bench.ab BASE_TREE NEW_TREE [--rounds 10] [--batch 128] [--seconds 2] [--loop-batch 512]``
+
+Each tree (a checkout: ``git worktree add /tmp/base HEAD~1``) runs in a long-lived worker
+process of its own with one JAX CPU device: it compiles the smooth objective and its
+forward-mode gradient as ``pure-jax bench`` times them (``bench.run.gradient_programs``) and,
+with ``--loop-batch``, the closed loop (``bench.run.loop_program``, 1 s), then times one call
+per request. The coordinator asks each worker for one call of each program per round, in
+turns, so a slow spell of a shared machine costs both trees alike, and prints each one's best
+and median, and the gradient ratio. It also prints both trees' objective and gradient, to
+show whether a change moved them.
+"""
+from __future__ import annotations
+
+import argparse
+import os
+import statistics
+import subprocess
+import sys
+import time
+
+
+def worker(tree: str, batch: int, seconds: float, loop_batch: int) -> None:
+    # this file's own tree started the worker: the tree under test comes first, its bench too
+    sys.path.insert(0, tree)
+    for name in [m for m in sys.modules if m == "bench" or m.startswith("bench.")]:
+        del sys.modules[name]
+    os.chdir(tree)
+    import jax
+    import numpy as np
+    from bench.run import gradient_programs, loop_program
+    fns, z = gradient_programs(batch, seconds)
+    progs = {k: (fns[k], (z,)) for k in ("value", "forward")}
+    if loop_batch:
+        _, _, fn, inputs = loop_program("reduced", loop_batch, 1.0)
+        progs["loop"] = (jax.jit(fn), inputs)
+    out = {k: jax.block_until_ready(f(*a)) for k, (f, a) in progs.items()}
+    import pure_jax
+    assert os.path.dirname(os.path.dirname(os.path.abspath(pure_jax.__file__))) == os.path.abspath(tree), pure_jax.__file__
+    print("READY", float(np.asarray(out["value"])), np.asarray(out["forward"]).tolist(), flush=True)
+    for line in sys.stdin:
+        f, a = progs[line.strip()]
+        t0 = time.perf_counter()
+        jax.block_until_ready(f(*a))
+        print(f"{(time.perf_counter() - t0) * 1e3:.2f}", flush=True)
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m bench.ab", description=__doc__.split("\n\n")[0])
+    ap.add_argument("base")
+    ap.add_argument("new")
+    ap.add_argument("--rounds", type=int, default=10)
+    ap.add_argument("--batch", type=int, default=128)
+    ap.add_argument("--seconds", type=float, default=2.0)
+    ap.add_argument("--loop-batch", type=int, default=0, help="also time the closed loop at this batch (1 s)")
+    ap.add_argument("--worker", action="store_true", help=argparse.SUPPRESS)
+    a = ap.parse_args(argv)
+    if a.worker:
+        worker(a.base, a.batch, a.seconds, a.loop_batch)
+        return 0
+    env = dict(os.environ, XLA_FLAGS="--xla_force_host_platform_device_count=1")
+    trees = {"base": os.path.abspath(a.base), "new": os.path.abspath(a.new)}
+    here = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    workers = {}
+    for name, tree in trees.items():
+        cmd = [sys.executable, "-m", "bench.ab", tree, tree, "--worker", "--batch", str(a.batch),
+               "--seconds", str(a.seconds), "--loop-batch", str(a.loop_batch)]
+        workers[name] = subprocess.Popen(cmd, stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True, bufsize=1,
+                                         env=env, cwd=here)
+    for name, w in workers.items():
+        for line in w.stdout:
+            if line.startswith("READY"):
+                print(name, trees[name], "objective and gradient:", line[6:].strip())
+                break
+        else:
+            raise SystemExit(f"the {name} worker ({trees[name]}) failed to start")
+    progs = ["value", "forward"] + (["loop"] if a.loop_batch else [])
+    ms = {(n, p): [] for n in workers for p in progs}
+    for _ in range(a.rounds):
+        for p in progs:
+            for n, w in workers.items():
+                w.stdin.write(p + "\n")
+                ms[(n, p)].append(float(w.stdout.readline()))
+    for p in progs:
+        print(f"{p:8s}", "  ".join(f"{n}: best {min(ms[(n, p)]):.1f} ms, median {statistics.median(ms[(n, p)]):.1f}"
+                                   for n in workers))
+    for n in workers:
+        print(f"{n}: forward gradient / value, best over best {min(ms[(n, 'forward')]) / min(ms[(n, 'value')]):.2f}x, "
+              f"median over median {statistics.median(ms[(n, 'forward')]) / statistics.median(ms[(n, 'value')]):.2f}x")
+    for w in workers.values():
+        w.stdin.close()
+        w.wait()
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
