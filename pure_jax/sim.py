@@ -348,16 +348,18 @@ def _pad_max(params):
 
 
 def _cull_exact(cfg: SimConfig, params, strip, near, ranges):
-    """Whether a culled scan (``ranges``, before noise) gives the controller what the full
-    scan gives: the cull (:func:`_scan_boxes`) kept every box meeting the strips and every box
-    within reach of the alarm's critical point (nearer than min(R + pad, 5 alarm_thre_upper
-    + pad), R the least culled range, grown by the margin). Those rank first, so it kept them
-    all when there are at most ``cfg.cull_boxes`` of them. (The period's speed bound is
-    checked after its ticks.)"""
+    """Whether a culled scan (``ranges`` as the controller reads them: with their noise, NaN
+    where a beam dropped out) gives the controller what the full scan gives: the cull
+    (:func:`_scan_boxes`) kept every box meeting the strips and every box within reach of the
+    alarm's critical point (nearer than min(R + pad, 5 alarm_thre_upper + pad), R the least
+    culled range that did not drop out, grown by the margin, which holds 8 sigma of noise).
+    Those rank first, so it kept them all when there are at most ``cfg.cull_boxes`` of them.
+    (The period's speed bound is checked after its ticks.)"""
     m = _cull_margin(cfg)
     pad = _pad_max(params)
     r_alarm = 5.0 * jnp.maximum(params.alarm_thre_upper, 0.0) + pad + m
-    reach = jnp.minimum(jnp.min(ranges) + pad + m, r_alarm)
+    least = jnp.min(jnp.where(jnp.isnan(ranges), jnp.inf, ranges))
+    reach = jnp.minimum(least + pad + m, r_alarm)
     return jnp.sum(strip | (near <= reach)) <= cfg.cull_boxes
 
 
@@ -505,10 +507,10 @@ def _scan_period(cfg: SimConfig, params, mode, temperature, profile, course, tes
         scan_course = course._replace(box_center=course.box_center[idx], box_half=course.box_half[idx],
                                       box_yaw=course.box_yaw[idx], box_mask=course.box_mask[idx])
     ranges = world_scan.scan(scan_course, pose3, angles)
-    if culled:
-        exact = _cull_exact(cfg, params, strip, near, jax.lax.stop_gradient(ranges))
     if cfg.scan_sigma > 0 or cfg.scan_dropout > 0:
         ranges = world_scan.add_noise(k_noise, ranges, cfg.scan_sigma, cfg.scan_dropout)
+    if culled:   # from the ranges the controller reads: dropped beams (NaN) never hold its critical point
+        exact = _cull_exact(cfg, params, strip, near, jax.lax.stop_gradient(ranges))
     # the smooth controller's scan-only terms too, once per period (at the ticks' temperature);
     # the exact one's strip sums split their beams (papf.controller.strip_split)
     split = None if cfg.smooth_only else _strip_split(cfg.n_beams)
