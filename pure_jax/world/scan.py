@@ -73,15 +73,14 @@ def _frames(center, yaw, origin):
     return cb, sb, cb * rel[:, 0] + sb * rel[:, 1], -sb * rel[:, 0] + cb * rel[:, 1]
 
 
-def _slab(dx, dy, cb, sb, ox, oy, hx, hy, mask, miss=jnp.inf, face=False):
+def _slab(dx, dy, cb, sb, ox, oy, hx, hy, mask, miss=jnp.inf):
     """Entry distance of rays (dx, dy) into boxes (origin ox, oy in the box frame), ``miss`` on a miss.
 
     The slab method with one division: with s the sign and a the size of the direction in the
     box frame, the x slab is entered at nx / ax and left at fx / ax (nx = -hx - s ox,
     fx = hx - s ox), likewise y; the ray hits when both exits lie ahead and each entry comes
     before the other slab's exit, compared cross-multiplied (a > 0), and the hit distance is
-    the later entry, divided out once at the end. With ``face``, also whether the entry is
-    through an x face (the later entry is the x slab's).
+    the later entry, divided out once at the end.
     """
     lx = dx * cb + dy * sb
     ly = -dx * sb + dy * cb
@@ -94,8 +93,7 @@ def _slab(dx, dy, cb, sb, ox, oy, hx, hy, mask, miss=jnp.inf, face=False):
     later_x = nx * ay >= ny * ax
     hit = (nx * ay <= fy * ax) & (ny * ax <= fx * ay) & (fx >= 0) & (fy >= 0) & mask
     t = jnp.maximum(jnp.where(later_x, nx, ny), 0.0) / jnp.where(later_x, ax, ay)
-    t = jnp.where(hit, t, miss)
-    return (t, later_x) if face else t
+    return jnp.where(hit, t, miss)
 
 
 def _chunked(nb, arrays_fills):
