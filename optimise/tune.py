@@ -186,9 +186,7 @@ class Problem:
         on the step's trials. Each process runs its share of them, each local device its share
         of that (:func:`pure_jax.shard.over_devices`); every trial's terms are gathered and
         added up in trial order, so the figures do not depend on the device or process count."""
-        if not temperature > 0:
-            raise ValueError(f"the smooth objective needs a temperature > 0, got {temperature}")
-        table = self.local(self.step_table(step))
+        table = self._smooth_table(step, temperature)
         run = lambda zz, t, *a: _smooth_vg(self.smooth_cfg, self.names, _freeze(self.base), self.w, zz, *a, t)
         total, valid, jac, total_exact, ci = self._trial_parts(
             run, (jnp.asarray(z), jnp.float32(temperature)), step, table, (0, 0, (0, len(self.names)), 0, 0))
@@ -198,12 +196,16 @@ class Problem:
     def smooth_value(self, z, step: int, temperature: float) -> float:
         """The smooth objective of :meth:`smooth_value_and_grad` alone (no gradient), split
         over devices and processes the same way."""
-        if not temperature > 0:
-            raise ValueError(f"the smooth objective needs a temperature > 0, got {temperature}")
-        table = self.local(self.step_table(step))
+        table = self._smooth_table(step, temperature)
         run = lambda zz, t, *a: _smooth_value(self.smooth_cfg, self.names, _freeze(self.base), self.w, zz, *a, t)
         total, valid = self._trial_parts(run, (jnp.asarray(z), jnp.float32(temperature)), step, table, (0, 0))
         return float(total.sum()) / max(float(valid.sum()), 1.0)
+
+    def _smooth_table(self, step: int, temperature: float) -> trials.TrialTable:
+        """This process's share of the step's trials, for the smooth objective (temperature > 0)."""
+        if not temperature > 0:
+            raise ValueError(f"the smooth objective needs a temperature > 0, got {temperature}")
+        return self.local(self.step_table(step))
 
     def exact_population(self, zs, step: int):
         """Exact objective (P,) of each candidate in ``zs`` (P, d) on the step's trials
