@@ -498,15 +498,14 @@ def _scan_period(cfg: SimConfig, params, mode, temperature, profile, course, tes
     pose3 = jnp.concatenate([pose.pos, pose.yaw[None]])
     speed = jnp.sqrt(reductions.sum(pose.vel ** 2))
     nb = course.box_mask.shape[0]
-    scan_course = course
+    scan_boxes = (course.box_center, course.box_half, g.box_c, g.box_s, course.box_mask)
     exact = jnp.bool_(True)   # the cull keeps every box that matters (else counted: cull_misses)
     culled = 0 < cfg.cull_boxes < nb
     contacts_culled = 0 < cfg.contact_boxes < nb
     if culled:
         idx, strip, near = _scan_boxes(cfg, params, g, course, pose3, speed)
-        scan_course = course._replace(box_center=course.box_center[idx], box_half=course.box_half[idx],
-                                      box_yaw=course.box_yaw[idx], box_mask=course.box_mask[idx])
-    ranges = world_scan.scan(scan_course, pose3, angles)
+        scan_boxes = tuple(x[idx] for x in scan_boxes)
+    ranges = world_scan.scan_trig(*scan_boxes, pose3, angles)
     if cfg.scan_sigma > 0 or cfg.scan_dropout > 0:
         ranges = world_scan.add_noise(k_noise, ranges, cfg.scan_sigma, cfg.scan_dropout)
     if culled:   # from the ranges the controller reads: dropped beams (NaN) never hold its critical point

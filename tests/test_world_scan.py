@@ -169,7 +169,8 @@ def test_scan_pose_derivative_by_hand():
     from pure_jax.world import scan as world_scan
     cz = to_course(load_course("zz_narrow"), 80, 12)
     pose, dp = jnp.array([1.2, 0.4, 0.7]), jnp.array([0.3, -0.8, 0.5])
-    plain = lambda p: world_scan._scan_arrays(p, cz.box_center, cz.box_half, cz.box_yaw, cz.box_mask, ANGLES)
+    plain = lambda p: world_scan._scan_arrays(p, cz.box_center, cz.box_half, jnp.cos(cz.box_yaw), jnp.sin(cz.box_yaw),
+                                              cz.box_mask, ANGLES)
     r0, t0 = jax.jvp(plain, (pose,), (dp,))
     r1, t1 = jax.jvp(lambda p: scan(cz, p, ANGLES), (pose,), (dp,))
     np.testing.assert_array_equal(np.asarray(r0), np.asarray(r1))

@@ -68,7 +68,10 @@ def _box_frames(course, origin):
 
 
 def _frames(center, yaw, origin):
-    cb, sb = jnp.cos(yaw), jnp.sin(yaw)
+    return _frames_trig(center, jnp.cos(yaw), jnp.sin(yaw), origin)
+
+
+def _frames_trig(center, cb, sb, origin):
     rel = origin[None, :] - center
     return cb, sb, cb * rel[:, 0] + sb * rel[:, 1], -sb * rel[:, 0] + cb * rel[:, 1]
 
@@ -175,12 +178,13 @@ def _dirs(pose, angles):
     return cy * ca - sy * sa, sy * ca + cy * sa
 
 
-def _scan_arrays(pose, center, half, yaw, mask, angles, face=False):
-    """The scan from the boxes' arrays: ranges (N,); with ``face`` also the world-frame normal
-    axis (nx, ny) of the face each beam's nearest hit enters (the box's x axis (cb, sb) or its y
-    axis (-sb, cb), :func:`_stream_face`) and the beams' world directions (dx, dy)."""
+def _scan_arrays(pose, center, half, cos_yaw, sin_yaw, mask, angles, face=False):
+    """The scan from the boxes' arrays (their yaw as its cos and sin): ranges (N,); with
+    ``face`` also the world-frame normal axis (nx, ny) of the face each beam's nearest hit
+    enters (the box's x axis (cb, sb) or its y axis (-sb, cb), :func:`_stream_face`) and the
+    beams' world directions (dx, dy)."""
     dx, dy = _dirs(pose, angles)
-    cb, sb, ox, oy = _frames(center, yaw, pose[:2])
+    cb, sb, ox, oy = _frames_trig(center, cos_yaw, sin_yaw, pose[:2])
     args = (dx, dy, cb, sb, ox, oy, half[:, 0], half[:, 1], mask)
     t = _stream_min(*args)
     if not face:
@@ -191,8 +195,8 @@ def _scan_arrays(pose, center, half, yaw, mask, angles, face=False):
 
 
 @jax.custom_jvp
-def _scan_pose(pose, center, half, yaw, mask, angles):
-    return _scan_arrays(pose, center, half, yaw, mask, angles)
+def _scan_pose(pose, center, half, cos_yaw, sin_yaw, mask, angles):
+    return _scan_arrays(pose, center, half, cos_yaw, sin_yaw, mask, angles)
 
 
 @_scan_pose.defjvp
@@ -221,9 +225,17 @@ def scan(course, pose, angles):
 
     Differentiable in ``pose`` (a closed-form derivative, :func:`_scan_pose_jvp`); the course
     and the beam angles are held constant (no derivative with respect to the boxes)."""
+    return scan_trig(course.box_center, course.box_half, jnp.cos(course.box_yaw), jnp.sin(course.box_yaw),
+                     course.box_mask, pose, angles)
+
+
+def scan_trig(center, half, cos_yaw, sin_yaw, mask, pose, angles):
+    """:func:`scan` from the boxes' arrays, their yaw given as its cos and sin (B,) each: the
+    closed loop computes those once per rollout instead of once per scan (each box's cos and
+    sin were about 6 % of the loop's time, session 12)."""
     pose = jnp.asarray(pose, jnp.float32)
     sg = jax.lax.stop_gradient
-    return _scan_pose(pose, sg(course.box_center), sg(course.box_half), sg(course.box_yaw), sg(course.box_mask),
+    return _scan_pose(pose, sg(center), sg(half), sg(cos_yaw), sg(sin_yaw), sg(mask),
                       sg(jnp.asarray(angles, jnp.float32)))
 
 
