@@ -6,7 +6,7 @@ Runs the reduced closed loop once to compile and once under ``jax.profiler`` (a 
 trace, read back here), then attributes every kernel's time to the innermost Python
 function of its HLO instruction's stack frame (XLA keeps JAX's source locations in the
 compiled module). Prints the ``--top`` functions by their share of the attributed kernel
-time, and how much of it is loops' own overhead. ``--sweep 1024,2048,4096`` instead prints throughput
+time (loops' own events span their bodies' kernels, so they are left out). ``--sweep 1024,2048,4096`` instead prints throughput
 against batch size (compile apart, as ``pure-jax bench``).
 
 Shares are of kernel time on the devices; a loaded machine stretches them alike.
@@ -87,18 +87,22 @@ def profile(batch: int, seconds: float, top: int, program: str = "loop") -> None
             jax.block_until_ready(fn(*inputs))
             wall = time.perf_counter() - t0
         times = _kernel_times(d)
-    loops = sum(us for name, us in times.items() if name in where and name.startswith(("while", "cond")))
-    # A while or conditional thunk's own event excludes the kernels of its body (they have
-    # their own): it is the loop's overhead (its state copies), charged to the function that
-    # made the loop. Thunks may run concurrently, so the total can exceed the wall time.
+    # A while or conditional thunk's event spans the kernels of its body, which have events of
+    # their own (checked in a trace, session 12): counting it too would count its body twice,
+    # so loops are left out of the shares (until session 12 they were in, as "loop overhead",
+    # which made every loop's function look about twice its cost). Thunks may run
+    # concurrently, so the total can exceed the wall time.
+    is_loop = lambda name: name.startswith(("while", "cond"))
+    loops = sum(us for name, us in times.items() if name in where and is_loop(name))
     by_fn = collections.Counter()
     for name, us in times.items():
-        if name in where:
+        if name in where and not is_loop(name):
             f, fun, _ = where[name]
             by_fn[f"{f}:{fun}"] += us
     total = sum(by_fn.values())
     print(f"batch {batch}, {seconds} s simulated, {jax.local_device_count()} device(s), {wall * 1e3:.0f} ms wall "
-          f"(traced): {total / 1e3:.1f} ms of thunk time attributed, {loops / 1e3:.1f} ms of it in loop thunks")
+          f"(traced): {total / 1e3:.1f} ms of kernel time attributed (loops, spanning their kernels: "
+          f"{loops / 1e3:.1f} ms, not counted)")
     for key, us in by_fn.most_common(top):
         print(f"  {100 * us / total:5.1f} %  {us / 1e3:8.2f} ms  {key}")
 

@@ -132,11 +132,12 @@ import jax.numpy as jnp
 from pure_jax import reductions
 from pure_jax.params import LIVE_PARAMS
 from pure_jax.rider.profile import RiderProfile, TesRanges, tes_ranges, torso_inertia, trunk_model
-from pure_jax.world.collisions import ROBOT_RADIUS, box_distance
+from pure_jax.world.collisions import ROBOT_RADIUS, box_distance, box_distance_trig
 
 PROGRESS_WINDOW = 0.5      # m of route searched ahead of the last progress per tick
 CARROT_MIN = 0.15          # m, lookahead at standstill
 ROOM_SAMPLES = 128         # route points the rider knows the room at
+ROOM_CHUNKS = 8            # plan_room's loop over them (ROOM_SAMPLES / ROOM_CHUNKS points a pass)
 ROOM_TIME = 0.09           # s: a spot with room x beside the robot is passed at x / ROOM_TIME at most (calibrated)
 CORNER_MARGIN = 0.12      # m the rider keeps from an inside corner when rounding it (calibrated)
 CORNER_CUT_MIN, CORNER_CUT_MAX = 0.02, 0.08  # m: limits of how far inside the vertex the arc passes
@@ -335,7 +336,12 @@ def plan_room(course):
     r = _route(course)
     s = jnp.linspace(0.0, r.cum[-1], ROOM_SAMPLES)
     pts = jax.vmap(lambda si: _point_at(r, si)[0])(s)
-    dist = jax.vmap(lambda p: jnp.min(box_distance(course, p)[0]))(pts)
+    # the boxes' cos and sin once, then the points a chunk at a time: in one pass over every
+    # point XLA:CPU fuses the cos and sin into the distances and computes them again for each
+    # point (128 times; 28 ms of a 1 s rollout at batch 512, session 12); a loop keeps them apart
+    c, sn = jnp.cos(course.box_yaw), jnp.sin(course.box_yaw)
+    nearest = lambda p: jnp.min(box_distance_trig(course.box_center, course.box_half, c, sn, course.box_mask, p)[0])
+    dist = jax.lax.map(jax.vmap(nearest), pts.reshape(ROOM_CHUNKS, -1, 2)).reshape(-1)
     return s.astype(jnp.float32), (dist - ROBOT_RADIUS).astype(jnp.float32)
 
 
