@@ -132,7 +132,7 @@ import jax.numpy as jnp
 from pure_jax import reductions
 from pure_jax.params import LIVE_PARAMS
 from pure_jax.rider.profile import RiderProfile, TesRanges, tes_ranges, torso_inertia, trunk_model
-from pure_jax.world.collisions import ROBOT_RADIUS, box_distance, box_distance_trig
+from pure_jax.world.collisions import ROBOT_RADIUS, box_distance_trig
 
 PROGRESS_WINDOW = 0.5      # m of route searched ahead of the last progress per tick
 CARROT_MIN = 0.15          # m, lookahead at standstill
