@@ -100,11 +100,34 @@ def process_slice(n: int) -> slice:
     return _shares(n, jax.process_count())[jax.process_index()]
 
 
+#: How long a process waits at :func:`gather` for the others to arrive (ms).
+GATHER_WAIT_MS = 30 * 60 * 1000
+_gathers = [0]
+
+
+def _arrive(name: str) -> None:
+    """Waits until every process has reached this point (a barrier of jax.distributed's
+    coordination service, with GATHER_WAIT_MS of patience).
+
+    Why: the first cross-process collective sets up the gloo context, and gloo waits only
+    30 s for the other processes' keys. A process with fewer trials reaches the first gather
+    sooner; on a slow machine (session 12: three processes on 2 cores, one of them with twice
+    the trials) it waited longer than that and failed with "Gloo context initialization
+    failed: DEADLINE_EXCEEDED", and the others then hung until the shutdown barrier's timeout."""
+    from jax._src import distributed
+    client = distributed.global_state.client
+    if client is not None:
+        client.wait_at_barrier(name, GATHER_WAIT_MS)
+
+
 def gather(tree):
     """Concatenates each process's leading-axis slice, in process order, on every process."""
     if jax.process_count() == 1:
         return tree
     from jax.experimental import multihost_utils
+    # every process makes the same gathers in the same order: the count names the barrier
+    _gathers[0] += 1
+    _arrive(f"pure_jax.shard.gather.{_gathers[0]}")
     sizes = multihost_utils.process_allgather(np.asarray([jax.tree_util.tree_leaves(tree)[0].shape[0]]))
     sizes = np.asarray(sizes).ravel()
     width = int(sizes.max())
