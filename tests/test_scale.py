@@ -8,7 +8,8 @@ import sys
 import numpy as np
 import pytest
 
-SCRIPT = os.path.join(os.path.dirname(__file__), "scripts", "multiprocess_trials.py")
+SCRIPT = os.path.join(os.path.dirname(__file__), "scripts", "multiprocess_scale.py")
+TWO_DEVICES = {"XLA_FLAGS": "--xla_force_host_platform_device_count=2"}
 
 
 def _run(args, env_extra=None):
@@ -18,7 +19,7 @@ def _run(args, env_extra=None):
                             text=True)
 
 
-def _wait(p, timeout=600):
+def _wait(p, timeout=900):
     out, err = p.communicate(timeout=timeout)
     assert p.returncode == 0, err[-3000:]
 
@@ -30,11 +31,23 @@ def _free_port():
 
 
 @pytest.fixture(scope="module")
-def single(tmp_path_factory):
-    path = str(tmp_path_factory.mktemp("single") / "one.npz")
-    _wait(_run([path]))
-    return dict(np.load(path))
-
+def runs(tmp_path_factory):
+    """One process of one device beside two jax.distributed processes on loopback of two
+    devices each, all three at once (a run of the script is mostly tracing and compiling, so
+    one run of three covers the device split and the process split, the trials and the tuner,
+    at about half the time of a run for each)."""
+    tmp = tmp_path_factory.mktemp("scale")
+    addr = f"127.0.0.1:{_free_port()}"
+    paths = [str(tmp / f"p{i}.npz") for i in range(2)] + [str(tmp / "one.npz")]
+    procs = [_run([paths[i], addr, "2", str(i)], TWO_DEVICES) for i in range(2)] + [_run([paths[2]])]
+    for p in procs:
+        _wait(p)
+    one = dict(np.load(paths[2]))
+    assert int(one["processes"]) == 1 and int(one["devices"]) == 1
+    multi = [dict(np.load(path)) for path in paths[:2]]
+    for m in multi:
+        assert int(m["processes"]) == 2 and int(m["devices"]) == 2
+    return one, multi
 
 
 def _assert_same(a, b):
@@ -45,55 +58,26 @@ def _assert_same(a, b):
             np.testing.assert_array_equal(a[k], b[k], err_msg=k)
 
 
-def test_sharded_over_two_cpu_devices_is_identical(single, tmp_path):
-    path = str(tmp_path / "sharded.npz")
-    _wait(_run([path], {"XLA_FLAGS": "--xla_force_host_platform_device_count=2"}))
-    sharded = dict(np.load(path))
-    assert int(sharded["devices"]) == 2
-    _assert_same(single, sharded)
+def test_trials_over_two_processes_of_two_devices_are_one_devices_bit_for_bit(runs):
+    """12 trials, 6 a process and 3 a device: every TrialResult field of every trial, gathered
+    in trial order by each process, equals what one device in one process gives."""
+    one, multi = runs
+    trial_fields = lambda r: {k: v for k, v in r.items() if k.startswith("trial_")}
+    assert trial_fields(one)
+    for m in multi:
+        _assert_same(trial_fields(one), trial_fields(m))
 
 
-def test_two_processes_on_loopback_agree_with_one(single, tmp_path):
-    addr = f"127.0.0.1:{_free_port()}"
-    paths = [str(tmp_path / f"p{i}.npz") for i in range(2)]
-    procs = [_run([paths[i], addr, "2", str(i)]) for i in range(2)]
-    for p in procs:
-        _wait(p)
-    for path in paths:
-        multi = dict(np.load(path))
-        assert int(multi["processes"]) == 2
-        _assert_same(single, multi)
-
-
-TUNE_SCRIPT = os.path.join(os.path.dirname(__file__), "scripts", "multiprocess_tune.py")
-
-
-def test_the_tuners_objective_and_gradient_over_two_processes_of_two_devices_agree_with_one(tmp_path):
-    """Two processes with two devices each run their share of the trials (3 split 2 + 1 between
-    the processes, the 2 again 1 + 1 between the first one's devices); every trial's terms and
-    forward-mode gradient rows are gathered and added up in trial order, so the CMA-ES
-    fitnesses, the smooth and exact objectives and the gradient are one device's, bit for bit.
-    (Before shard.over_devices ran a lone trial as two copies, the gradient differed by 1.8e-6
-    relative here: a trial alone rounds otherwise.) One run of three processes covers the
-    device split and the process split at about 4/5 of the time of four processes."""
-    def run(args, env_extra=None):
-        env = {k: v for k, v in os.environ.items() if k != "XLA_FLAGS"}
-        env.update(env_extra or {})
-        return subprocess.Popen([sys.executable, TUNE_SCRIPT, *args], env=env, stdout=subprocess.PIPE,
-                                stderr=subprocess.PIPE, text=True)
-    addr = f"127.0.0.1:{_free_port()}"
-    paths = [str(tmp_path / f"p{i}.npz") for i in range(2)] + [str(tmp_path / "one.npz")]
-    two_devices = {"XLA_FLAGS": "--xla_force_host_platform_device_count=2"}
-    procs = [run([paths[i], addr, "2", str(i)], two_devices) for i in range(2)] + [run([paths[2]])]  # all at once
-    for p in procs:
-        _wait(p)
-    one = dict(np.load(paths[2]))
-    assert int(one["processes"]) == 1 and int(one["devices"]) == 1
-    for path in paths[:2]:
-        multi = dict(np.load(path))
-        assert int(multi["processes"]) == 2 and int(multi["devices"]) == 2
+def test_the_tuners_objective_and_gradient_over_two_processes_of_two_devices_agree_with_one(runs):
+    """The tuner's 3 trials split 2 + 1 between the processes, the 2 again 1 + 1 between the
+    first one's devices; every trial's terms and forward-mode gradient rows are gathered and
+    added up in trial order, so the CMA-ES fitnesses, the smooth and exact objectives and the
+    gradient are one device's, bit for bit. (Before shard.over_devices ran a lone trial as two
+    copies, the gradient differed by 1.8e-6 relative here: a trial alone rounds otherwise.)"""
+    one, multi = runs
+    for m in multi:
         for k in ("fit", "ci", "value", "grad", "exact", "ci_g"):
-            np.testing.assert_array_equal(multi[k], one[k], err_msg=k)
+            np.testing.assert_array_equal(m[k], one[k], err_msg=k)
 
 
 def test_a_trials_figures_do_not_depend_on_the_trials_beside_it():

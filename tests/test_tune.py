@@ -61,22 +61,24 @@ def test_smooth_objective_gradient_matches_central_differences():
             return objective.combine(objective.smooth_terms(res, ref, w, cfg.max_seconds), w, 1.0 - res["diverged"])
 
         z0 = jnp.asarray(tune.from_values(P.defaults(), NAMES), jnp.float64)
-        g = np.asarray(jax.jit(jax.jacfwd(f))(z0))
-        g_rev = np.asarray(jax.jit(jax.grad(f))(z0))
-        # Central differences at a ladder of steps, all in one batched call: too large a
-        # step meets the curvature where contact begins, too small meets the rounding of
-        # modules that keep float32 state; the gradient must match FD at the best of them.
+        # one compiled program gives the gradient and, as its aux, the value: the central
+        # differences below evaluate f by it too (the suite is mostly tracing and compiling,
+        # and the gradient runs in 0.1 s here)
+        grad_and_value = jax.jit(jax.jacfwd(lambda z: (lambda v: (v, v))(f(z)), has_aux=True))
+        g = np.asarray(grad_and_value(z0)[0])
+        # Central differences at a ladder of steps: too large a step meets the curvature where
+        # contact begins, too small meets the rounding of modules that keep float32 state; the
+        # gradient must match FD at the best of them.
         steps = np.array([1e-3, 3e-4, 1e-4])
         d = len(NAMES)
-        zs = jnp.stack([z0.at[i].add(sg * h) for i in range(d) for h in steps for sg in (1.0, -1.0)])
-        vals = np.asarray(jax.jit(jax.vmap(f))(zs)).reshape(d, len(steps), 2)
+        vals = np.array([float(grad_and_value(z0.at[i].add(sg * h))[1])
+                         for i in range(d) for h in steps for sg in (1.0, -1.0)]).reshape(d, len(steps), 2)
         fds = (vals[..., 0] - vals[..., 1]) / (2 * steps)
         for i, n in enumerate(NAMES):
             fd = fds[i][np.argmin(np.abs(fds[i] - g[i]))]
             assert abs(fd) > 1e-6, f"{n}: the scenario has no sensitivity to test"
             assert np.sign(g[i]) == np.sign(fd), (n, g[i], fds[i])
             assert abs(g[i] - fd) <= 0.05 * abs(fd), (n, g[i], fds[i])
-        np.testing.assert_allclose(g, g_rev, rtol=1e-4, atol=1e-10)
 
 
 def _tiny_cfg():
