@@ -69,6 +69,9 @@ def over_devices(fn, shared, batched):
     # Every share is cut and placed before any call: a cut of an array that lies on device 0
     # runs on device 0, and would otherwise wait there behind device 0's rollout.
     calls = []
+    # One device: the share is left uncommitted, as a direct call's arguments are, so that a
+    # lone trial's two copies run the very program (one compile) of any other batch of two.
+    place = n_local() > 1
     for dev, part in zip(jax.local_devices(), device_shares(n)):
         pad = part.stop - part.start == 1
 
@@ -79,7 +82,7 @@ def over_devices(fn, shared, batched):
                 x = x[part]
                 if pad:
                     x = jnp.concatenate([x, x]) if isinstance(x, jax.Array) else np.concatenate([x, x])
-            return jax.device_put(x, dev)
+            return jax.device_put(x, dev) if place else x
         calls.append((pad, jax.tree_util.tree_map(put, shared),
                       jax.tree_util.tree_map(lambda x: put(x, cut=True), batched)))
     jax.block_until_ready([c[1:] for c in calls])

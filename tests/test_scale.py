@@ -81,12 +81,13 @@ def test_the_tuners_objective_and_gradient_over_two_processes_of_two_devices_agr
 
 
 def test_a_trials_figures_do_not_depend_on_the_trials_beside_it():
-    """What makes the device split exact: the first 8 of 840 trials alone give every figure
+    """What makes the device split exact: the first 2 of 840 trials alone give every figure
     the 840 give them. XLA:CPU hands a reduction of 4096 elements or more to YNNPACK, which
     adds in an order that depends on the batch (840 trials x 6 route segments, x 5 speed
-    limits, x 72 boxes are all past 4096, 8 trials are not): such sums are reductions.sum.
+    limits, x 72 boxes are all past 4096, 2 trials are not): such sums are reductions.sum.
     (Before, the route length differed in every trial, and a few trials' intrusiveness,
-    oscillation and peak speed.) A trial alone gets the same figures too."""
+    oscillation and peak speed.) A trial alone gets the same figures too. (Two trials, not
+    more: a lone trial runs as two copies of it, so both small runs are one compiled program.)"""
     import jax
     import jax.numpy as jnp
     from optimise import trials
@@ -103,8 +104,8 @@ def test_a_trials_figures_do_not_depend_on_the_trials_beside_it():
     cfg = sim.SimConfig(max_seconds=0.25)
     run = lambda *a: jax.device_get(sim.batched_rollout(cfg, P.controller_params(), *a))._asdict()
     every = run(*inputs)
-    first = run(*jax.tree_util.tree_map(lambda x: x[:8], inputs))
-    _assert_same({k: v[:8] for k, v in every.items()}, first)
+    first = run(*jax.tree_util.tree_map(lambda x: x[:2], inputs))
+    _assert_same({k: v[:2] for k, v in every.items()}, first)
     # and one trial alone (run as two copies of it: a batch of one rounds otherwise)
     lone = run(*jax.tree_util.tree_map(lambda x: x[5:6], inputs))
     _assert_same({k: v[5:6] for k, v in every.items()}, lone)
