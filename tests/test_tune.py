@@ -64,7 +64,11 @@ def test_smooth_objective_gradient_matches_central_differences():
         # one compiled program gives the gradient and, as its aux, the value: the central
         # differences below evaluate f by it too (the suite is mostly tracing and compiling,
         # and the gradient runs in 0.1 s here)
-        grad_and_value = jax.jit(jax.jacfwd(lambda z: (lambda v: (v, v))(f(z)), has_aux=True))
+        def value_and_aux(z):
+            v = f(z)
+            return v, v
+
+        grad_and_value = jax.jit(jax.jacfwd(value_and_aux, has_aux=True))
         g = np.asarray(grad_and_value(z0)[0])
         # Central differences at a ladder of steps: too large a step meets the curvature where
         # contact begins, too small meets the rounding of modules that keep float32 state; the
