@@ -56,9 +56,12 @@ def over_devices(fn, shared, batched):
     A trial run alone rounds otherwise in the last bits than in a batch of two or more (its
     figures and its forward-mode tangents: 1e-7 relative seen in one physics step, 1.8e-6 in
     the tuner's gradient with a process of one trial; presumably XLA compiles the size-1 axis
-    away), while batches of two and more agree. So a share of one trial runs as two copies of
-    it and its outputs' leading axes are cut back to one: every trial then gets what it gets
-    in any batch of two or more, whatever the split over devices and processes. (So ``fn``'s
+    away), while batches of two and more agree: bit for bit for the closed loop's figures (a
+    forward-mode tangent on an AVX-512 CPU may still differ in its last bit between batch
+    sizes: 9e-8 relative in the tuner's gradient, session 14, tests/test_scale.py). So a share
+    of one trial runs as two copies of it and its outputs' leading axes are cut back to one:
+    every trial then gets what it gets in any batch of two or more, whatever the split over
+    devices and processes. (So ``fn``'s
     outputs must be per trial along their leading axis; a 0-d output, such as a sum over the
     batch, would count the copy.)"""
     leaves = jax.tree_util.tree_leaves((shared, batched))

@@ -249,8 +249,10 @@ def test_heading_point_lies_where_the_rider_means_to_ride_not_where_the_node_slo
     from pure_jax.rider import behaviour as B
     course = make_course([[0, 0], [3, 0], [3, 3]])
     p = make_profile()
-    rs = init_rider(p, course)._replace(progress=jnp.float32(1.9))
-    new, pl = B.plan(p, rs, obs_at(jnp.array([1.9, 0.0], jnp.float32), jnp.array([0.1, 0.0], jnp.float32)), course)
+    # jitted: op by op, the planning compiled each of its ~240 operations apart (20 s)
+    rs = jax.jit(init_rider)(p, course)._replace(progress=jnp.float32(1.9))
+    new, pl = jax.jit(B.plan)(p, rs, obs_at(jnp.array([1.9, 0.0], jnp.float32), jnp.array([0.1, 0.0], jnp.float32)),
+                              course)
     v_target = float(new.target_speed)
     assert 0.6 < v_target <= float(p.preferred_speed) + 1e-6   # nothing near limits the rider yet
     # no boxes: the corner is cut by CORNER_CUT_MAX = 0.08 m, an arc of radius and tangent

@@ -71,13 +71,17 @@ def test_trials_over_two_processes_of_two_devices_are_one_devices_bit_for_bit(ru
 def test_the_tuners_objective_and_gradient_over_two_processes_of_two_devices_agree_with_one(runs):
     """The tuner's 3 trials split 2 + 1 between the processes, the 2 again 1 + 1 between the
     first one's devices; every trial's terms and forward-mode gradient rows are gathered and
-    added up in trial order, so the CMA-ES fitnesses, the smooth and exact objectives and the
-    gradient are one device's, bit for bit. (Before shard.over_devices ran a lone trial as two
-    copies, the gradient differed by 1.8e-6 relative here: a trial alone rounds otherwise.)"""
+    added up in trial order, so the CMA-ES fitnesses and the smooth and exact objectives are
+    one device's, bit for bit, and the gradient within float32 rounding. (Before
+    shard.over_devices ran a lone trial as two copies, the gradient differed by 1.8e-6
+    relative here: a trial alone rounds otherwise. Bit for bit on an AMD EPYC (AVX2); on an
+    Intel Xeon with AVX-512, session 14, 4 of the 5 entries differed by up to 9.3e-8 relative:
+    a batch of 3 and one of 2 round a forward-mode tangent differently there.)"""
     one, multi = runs
     for m in multi:
-        for k in ("fit", "ci", "value", "grad", "exact", "ci_g"):
+        for k in ("fit", "ci", "value", "exact", "ci_g"):
             np.testing.assert_array_equal(m[k], one[k], err_msg=k)
+        np.testing.assert_allclose(m["grad"], one["grad"], rtol=1e-6, atol=0, err_msg="grad")
 
 
 def test_a_trials_figures_do_not_depend_on_the_trials_beside_it():
