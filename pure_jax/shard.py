@@ -61,9 +61,8 @@ def over_devices(fn, shared, batched):
     sizes: 9e-8 relative in the tuner's gradient, session 14, tests/test_scale.py). So a share
     of one trial runs as two copies of it and its outputs' leading axes are cut back to one:
     every trial then gets what it gets in any batch of two or more, whatever the split over
-    devices and processes. (So ``fn``'s
-    outputs must be per trial along their leading axis; a 0-d output, such as a sum over the
-    batch, would count the copy.)"""
+    devices and processes. (So ``fn``'s outputs must be per trial along their leading axis; a
+    0-d output, such as a sum over the batch, would count the copy.)"""
     leaves = jax.tree_util.tree_leaves((shared, batched))
     sizes = [int(np.shape(x)[0]) for x in jax.tree_util.tree_leaves(batched) if np.ndim(x) > 0]
     n = sizes[0] if sizes else 0

@@ -76,7 +76,7 @@ def test_the_tuners_objective_and_gradient_over_two_processes_of_two_devices_agr
     shard.over_devices ran a lone trial as two copies, the gradient differed by 1.8e-6
     relative here: a trial alone rounds otherwise. Bit for bit on an AMD EPYC (AVX2); on an
     Intel Xeon with AVX-512, session 14, 4 of the 5 entries differed by up to 9.3e-8 relative:
-    a batch of 3 and one of 2 round a forward-mode tangent differently there.)"""
+    presumably a batch of 3 and one of 2 round a forward-mode tangent differently there.)"""
     one, multi = runs
     for m in multi:
         for k in ("fit", "ci", "value", "exact", "ci_g"):
