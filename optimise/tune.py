@@ -281,13 +281,13 @@ def _smooth_value_impl(sim_cfg, names, base, w, z, prof, courses, keys, ref, tem
     return objective.per_trial(objective.smooth_terms(res, ref, w, sim_cfg.max_seconds), w, 1.0 - res["diverged"])
 
 
-_smooth_value = jax.jit(_smooth_value_impl, static_argnums=(0, 1, 2, 3))
+_smooth_value = shard.jit(_smooth_value_impl, static_argnums=(0, 1, 2, 3))
 
 
 @functools.lru_cache(maxsize=None)
 def _smooth_vg_jit():
     # built on first use: the compile options depend on the backend, started by then
-    return jax.jit(_smooth_vg_impl, static_argnums=(0, 1, 2, 3), compiler_options=sim.gradient_compiler_options())
+    return shard.jit(_smooth_vg_impl, static_argnums=(0, 1, 2, 3), compiler_options=sim.gradient_compiler_options())
 
 
 def _smooth_vg(*args):
@@ -306,7 +306,7 @@ def _exact_population_impl(sim_cfg, names, base, w, zs, prof, courses, keys, ref
     return tuple(x.reshape(n_pop, n).T for x in (total, valid, res["Ci"]))
 
 
-_exact_population = jax.jit(_exact_population_impl, static_argnums=(0, 1, 2, 3))
+_exact_population = shard.jit(_exact_population_impl, static_argnums=(0, 1, 2, 3))
 
 
 # -- checkpoints -----------------------------------------------------------------------

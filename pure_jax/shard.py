@@ -1,8 +1,9 @@
 """Scale-out: the trial batch axis over every local device, and over hosts.
 
 Within one process, :func:`over_devices` gives each local device a contiguous share of the
-trials and runs on it the very program one device would run on its share (compiled once
-per device, dispatched to all before any is awaited, so the devices run together). The
+trials and runs on it the very program one device would run on its share (dispatched to
+all before any is awaited, so the devices run together; on CPU devices compiled once and
+loaded onto the others, :class:`jit`). The
 rollout is embarrassingly parallel, and a trial's figures do not depend on which other
 trials share its batch (tests/test_scale.py), so results are bit-identical to one device.
 (A ``shard_map`` over a mesh was not: XLA compiles the per-device program of a partitioned
@@ -17,6 +18,11 @@ process, so all processes end with the same, complete result, which each then re
 in trial order.
 """
 from __future__ import annotations
+
+import collections
+import functools
+import io
+import warnings
 
 import jax
 import jax.numpy as jnp
@@ -51,7 +57,9 @@ def over_devices(fn, shared, batched):
     its leading (trial) axis; ``shared``, and the 0-d arrays and numbers of ``batched``, go
     whole to every device. Every call is dispatched before any result is awaited, so the
     devices run at once; the outputs stay on their devices, in device order. Under a trace,
-    or with one device and other than one trial, this is ``[fn(*shared, *batched)]``.
+    or with one device and other than one trial, this is ``[fn(*shared, *batched)]``. Where
+    ``fn`` calls a :class:`jit` function (the closed loop's and the tuner's programs do), each
+    program compiles once for all the devices.
 
     A trial run alone rounds otherwise in the last bits than in a batch of two or more (its
     figures and its forward-mode tangents: 1e-7 relative seen in one physics step, 1.8e-6 in
@@ -90,6 +98,108 @@ def over_devices(fn, shared, batched):
     jax.block_until_ready([c[1:] for c in calls])
     first = lambda out: jax.tree_util.tree_map(lambda y: y[:1] if np.ndim(y) > 0 else y, out)
     return [first(fn(*mine_shared, *mine)) if pad else fn(*mine_shared, *mine) for pad, mine_shared, mine in calls]
+
+
+#: How many XLA compiles :class:`jit` functions made in this process for several devices, and
+#: how many of those devices loaded another one's executable instead (``"loaded"``) or, that
+#: failing, compiled their own (``"fallback"``).
+COMPILE_COUNTS = collections.Counter()
+
+
+class jit:
+    """``jax.jit(fun, static_argnums=..., **jit_kwargs)`` that compiles each program once per
+    process however many CPU devices run it.
+
+    Why: :func:`over_devices` runs the one-device program on every local device, committed
+    there, and ``jax.jit`` compiles a program committed to another device anew (on CPU the
+    persistent cache's key holds the device too): on 2 CPU devices, the closed loop's second
+    compile cost as much as a fifth of the first call. The first device to call a program
+    compiles it (ahead of time, the very executable ``jax.jit`` would build); every other
+    device loads that executable, serialised and bound to itself (about a second). The
+    same binary runs on every device, so the figures are the first device's bit for bit.
+
+    Calls that are not the multi-device case (one device, uncommitted or traced arguments,
+    arguments on several devices, a platform other than CPU, where each device may need its
+    own binary) are ``jax.jit``'s own calls. Static arguments are positional only and come
+    first in the key, by value; the others by pytree structure and abstract value. Loading
+    uses JAX's executable pickling with its device references remapped (private API of jax
+    0.10); if it fails, the device compiles its own program and a warning says so."""
+
+    def __init__(self, fun, static_argnums=(), **jit_kwargs):
+        self._static = tuple(sorted(static_argnums))
+        self._jitted = jax.jit(fun, static_argnums=self._static, **jit_kwargs)
+        self._programs: dict = {}   # key -> {device: jax.stages.Compiled}, first compiled first
+        functools.update_wrapper(self, fun)
+
+    def __call__(self, *args):
+        dynamic = [a for i, a in enumerate(args) if i not in self._static]
+        device = _sole_committed_cpu_device(dynamic) if n_local() > 1 else None
+        if device is None:
+            return self._jitted(*args)
+        key = (tuple(args[i] for i in self._static), jax.tree_util.tree_structure(dynamic),
+               tuple(_abstract(x) for x in jax.tree_util.tree_leaves(dynamic)))
+        per_device = self._programs.setdefault(key, {})
+        if device not in per_device:
+            per_device[device] = self._load(next(iter(per_device.values())), device) if per_device else None
+            if per_device[device] is None:
+                per_device[device] = self._jitted.lower(*args).compile()
+                COMPILE_COUNTS["compiled"] += 1
+        return per_device[device](*dynamic)
+
+    @staticmethod
+    def _load(compiled, device):
+        """``compiled``'s executable bound to ``device`` instead of its own, or None if that fails."""
+        try:
+            from jax.experimental import serialize_executable
+            blob, in_tree, out_tree = serialize_executable.serialize(compiled)
+            unloaded, args_info, no_kwargs = _unpickle_onto(blob, device)
+            loaded = jax.stages.Compiled(unloaded.load(), [], in_tree.unflatten(args_info), out_tree,
+                                         no_kwargs=no_kwargs)
+        except Exception as e:  # noqa: BLE001: any failure here means "compile it instead"
+            if not COMPILE_COUNTS["fallback"]:
+                warnings.warn(f"pure_jax.shard.jit: could not load a compiled program onto {device} "
+                              f"({type(e).__name__}: {e}); each device compiles its own", stacklevel=3)
+            COMPILE_COUNTS["fallback"] += 1
+            return None
+        COMPILE_COUNTS["loaded"] += 1
+        return loaded
+
+
+def _sole_committed_cpu_device(tree):
+    """The one CPU device every array of ``tree`` is committed to, else None (also under a trace)."""
+    arrays = [x for x in jax.tree_util.tree_leaves(tree) if isinstance(x, (jax.Array, jax.core.Tracer))]
+    if not arrays or any(isinstance(x, jax.core.Tracer) or not x.committed for x in arrays):
+        return None
+    devices = {d for x in arrays for d in x.devices()}
+    device = devices.pop() if len(devices) == 1 else None
+    return device if device is not None and device.platform == "cpu" else None
+
+
+def _abstract(x):
+    """What a compiled program depends on in an argument: shape, dtype and weak type (a Python
+    number: its type)."""
+    if isinstance(x, (jax.Array, np.ndarray, np.generic)):
+        return (np.shape(x), x.dtype, bool(getattr(x, "weak_type", False)))
+    return (type(x),)
+
+
+def _unpickle_onto(blob: bytes, device):
+    """JAX's unpickling of a serialised executable (``serialize_executable.deserialize_and_load``'s),
+    with every device it names read as ``device`` and the executable loaded with ``device`` as
+    its device assignment (the pickle keeps the compiling device's)."""
+    from jax._src.lib import xla_client
+    from jax.experimental.serialize_executable import _JaxPjrtUnpickler
+
+    class Onto(_JaxPjrtUnpickler):
+        def persistent_load(self, pid):
+            if pid[0] == "device":
+                return device
+            if pid[0] == "exec":
+                options = xla_client.CompileOptions()
+                options.device_assignment = xla_client.DeviceAssignment.create(np.array([[device.id]]))
+                return self.backend.deserialize_executable(pid[1], xla_client.DeviceList((device,)), options)
+            return super().persistent_load(pid)
+    return Onto(io.BytesIO(blob), device.client, [device]).load()
 
 
 def concat(outs):

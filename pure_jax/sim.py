@@ -40,7 +40,7 @@ from typing import Any, NamedTuple
 import jax
 import jax.numpy as jnp
 
-from pure_jax import papf, reductions
+from pure_jax import papf, reductions, shard
 from pure_jax.dynamics import Command
 from pure_jax.params import ControllerParams
 from pure_jax.rider import behaviour, mapping
@@ -643,7 +643,6 @@ def batched_rollout(cfg: SimConfig, params: ControllerParams, mode, profile, cou
     A Python-number ``temperature`` (the default 0.0) is compiled in: the controller then
     traces its exact form alone (an array traces both forms and selects, see papf).
     """
-    from pure_jax import shard
     if _is_number(temperature):
         run = lambda *a: _batched_static(cfg, *a, float(temperature), record)
         args = (params, mode, profile, course, key)
@@ -654,11 +653,11 @@ def batched_rollout(cfg: SimConfig, params: ControllerParams, mode, profile, cou
     return outs[0] if len(outs) == 1 else shard.concat(outs)
 
 
-@functools.partial(jax.jit, static_argnames=("cfg", "record", "temperature"))
+@functools.partial(shard.jit, static_argnums=(0, 6, 7))   # cfg, temperature, record
 def _batched_static(cfg, params, mode, profile, course, key, temperature, record):
     return _vmapped(cfg, record, params, mode, profile, course, key, temperature)
 
 
-@functools.partial(jax.jit, static_argnames=("cfg", "record"))
+@functools.partial(shard.jit, static_argnums=(0, 7))   # cfg, record
 def _batched(cfg, params, mode, profile, course, key, temperature, record):
     return _vmapped(cfg, record, params, mode, profile, course, key, jnp.asarray(temperature, _float()))

@@ -4,7 +4,8 @@ beside two processes of two devices each, all at once).
 
 usage: multiprocess_scale.py OUT.npz [COORDINATOR NUM_PROCESSES PROCESS_ID]
 Writes every TrialResult field of the table (as ``trial_<field>``; each process gathers all
-slices) and what one CMA-ES step and one gradient step read (every process gets the whole result).
+slices), what one CMA-ES step and one gradient step read (every process gets the whole result)
+and pure_jax.shard.COMPILE_COUNTS (as ``compile_<count>``).
 """
 import dataclasses
 import sys
@@ -19,7 +20,7 @@ import jax  # noqa: E402
 import jax.numpy as jnp  # noqa: E402
 
 from optimise import objective, trials, tune  # noqa: E402
-from pure_jax import params as P, sim  # noqa: E402
+from pure_jax import params as P, shard, sim  # noqa: E402
 from pure_jax.rider import profile as rider_profile  # noqa: E402
 from pure_jax.world import course as world_course  # noqa: E402
 
@@ -43,5 +44,6 @@ pop = jnp.stack([jnp.asarray(z0), jnp.asarray(z0) + 0.5])
 fit, ci = problem.exact_population(pop, 0)
 value, grad, exact, ci_g = problem.smooth_value_and_grad(jnp.asarray(z0), 0, 0.05)
 np.savez(sys.argv[1], processes=jax.process_count(), devices=jax.local_device_count(),
+         **{f"compile_{k}": shard.COMPILE_COUNTS[k] for k in ("compiled", "loaded", "fallback")},
          **{f"trial_{k}": v for k, v in res.items()},
          fit=fit, ci=ci, value=value, grad=grad, exact=exact, ci_g=ci_g)
