@@ -85,14 +85,14 @@ def test_the_tuners_objective_and_gradient_over_two_processes_of_two_devices_agr
 
 
 def test_each_program_compiles_once_per_process_however_many_devices_run_it(runs):
-    """The script runs 4 programs (the trial table's loop, the tuner's no-shared-control
-    reference loop with its own horizon, the exact objective, the forward gradient). Process 0
-    runs all 4 on both its devices (6 trials: shares of 2 + 2 and 1 + 1; the tuner's 2 trials:
-    1 + 1), so each compiles once and is loaded once onto the other device; process 1 runs only
-    the trial loop on both (the tuner's lone trial runs on its first device)."""
+    """The script runs 3 programs (the closed loop, for the trial table and the tuner's
+    no-shared-control reference; the exact objective; the forward gradient). Process 0 runs all
+    3 on both its devices (its 6 trials 1 + 1 a call, the tuner's 2 trials 1 + 1), so each
+    compiles once and is loaded once onto the other device; process 1 runs only the loop on
+    both (the tuner's lone trial runs on its first device)."""
     _, multi = runs
     counts = [{k: int(m[f"compile_{k}"]) for k in ("compiled", "loaded", "fallback")} for m in multi]
-    assert counts == [{"compiled": 4, "loaded": 4, "fallback": 0}, {"compiled": 4, "loaded": 1, "fallback": 0}]
+    assert counts == [{"compiled": 3, "loaded": 3, "fallback": 0}, {"compiled": 3, "loaded": 1, "fallback": 0}]
 
 
 def test_a_trials_figures_do_not_depend_on_the_trials_beside_it():

@@ -24,18 +24,22 @@ from pure_jax import params as P, shard, sim  # noqa: E402
 from pure_jax.rider import profile as rider_profile  # noqa: E402
 from pure_jax.world import course as world_course  # noqa: E402
 
-# 12 trials (3 riders x 2 courses x 2 modes) in chunks of 4: 6 a process, 3 a device
+# 12 trials (3 riders x 2 courses x 2 modes): 6 a process, 3 a device. They run the very
+# program of the tuner's no-shared-control reference below (its config, courses and batch
+# shape: a device's share of 2, a lone trial's two copies, or one device's 3), compiled once
+# for both: the script is mostly compiling.
+sim_cfg = sim.SimConfig(max_seconds=1.0)
 specs = [world_course.load_course("st_narrow"), world_course.load_course("zz_wide")]
 courses = world_course.stack_courses(specs)
 profiles = rider_profile.sample_population(jax.random.key(3), "all", 3)
 table = trials.trial_table(3, 2, 1, (sim.MODE_NO_SC, sim.MODE_SC))
-res = trials.run_trials(sim.SimConfig(max_seconds=0.5), P.controller_params(), profiles, courses, table, seed=5,
-                        chunk=4, progress=False)
+res = trials.run_trials(sim_cfg, P.controller_params(), profiles, courses, table, seed=5,
+                        chunk=3 if jax.local_device_count() == 1 else 1, progress=False)
 
 # the tuner: 3 riders x 1 course, 3 trials a batch, split 2 + 1 between two processes, the 2
 # again 1 + 1 between the first one's devices
-cfg = dataclasses.replace(tune.TuneConfig.quick(), riders=3, train_courses=("gen:st:1",), courses_per_step=1,
-                          max_seconds=1.0)
+cfg = dataclasses.replace(tune.TuneConfig.quick(), riders=3, train_courses=("st_narrow", "zz_wide"),
+                          courses_per_step=1, max_seconds=sim_cfg.max_seconds)
 names = ("eta", "zeta", "epsilon", "FB_coef", "LR_coef")
 profiles = rider_profile.sample_population(jax.random.key(1), "all", 3)
 problem = tune.Problem(cfg, profiles, names, P.defaults(), objective.GROUP_WEIGHTS["all"], seed=3)
