@@ -112,11 +112,14 @@ class jit:
 
     Why: :func:`over_devices` runs the one-device program on every local device, committed
     there, and ``jax.jit`` compiles a program committed to another device anew (on CPU the
-    persistent cache's key holds the device too): on 2 CPU devices, the closed loop's second
-    compile cost as much as a fifth of the first call. The first device to call a program
-    compiles it (ahead of time, the very executable ``jax.jit`` would build); every other
-    device loads that executable, serialised and bound to itself (about a second). The
-    same binary runs on every device, so the figures are the first device's bit for bit.
+    persistent cache's key holds the device too), so on 2 CPU devices every program compiled
+    twice. The first device to call a program compiles it (ahead of time, the very
+    executable ``jax.jit`` would build); every other device loads that executable, serialised
+    and bound to itself (1.6 s for the closed loop's 3.3 MB). The same binary runs on every
+    device, so the figures are the first device's bit for bit. Measured on a 2-core Xeon
+    (session 15): the closed loop's first call on 2 devices 25 s against 44 s, and the
+    default tuning job 7 min 58 s against 11 min 45 s (XLA compilation 160 s against 377 s),
+    with the same results.
 
     Calls that are not the multi-device case (one device, uncommitted or traced arguments,
     arguments on several devices, a platform other than CPU, where each device may need its
