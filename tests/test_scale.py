@@ -95,6 +95,24 @@ def test_each_program_compiles_once_per_process_however_many_devices_run_it(runs
     assert counts == [{"compiled": 3, "loaded": 3, "fallback": 0}, {"compiled": 3, "loaded": 1, "fallback": 0}]
 
 
+def test_shard_jit_compiles_once_for_two_devices_and_falls_back_to_a_compile_each():
+    """On a toy program (a static scale, an array, a Python number): the first device compiles,
+    the second loads that executable, a third call on the first device reuses it; each result
+    is ``jax.jit``'s on the device it was given. With loading broken, the second device
+    compiles its own, the results stay right, and one warning says so."""
+    import json
+    out = subprocess.run([sys.executable, os.path.join(os.path.dirname(__file__), "scripts", "shard_jit_two_devices.py")],
+                         env={**{k: v for k, v in os.environ.items() if k != "XLA_FLAGS"}, **TWO_DEVICES},
+                         capture_output=True, text=True, timeout=300)
+    assert out.returncode == 0, out.stderr[-3000:]
+    r = json.loads(out.stdout.strip().splitlines()[-1])
+    assert r["devices"] == [[0], [1], [0]] and r["equal"] == [True, True, True]
+    assert r["counts"] == {"compiled": 1, "loaded": 1}
+    assert r["broken_equal"] == [True, True]
+    assert r["broken_counts"] == {"compiled": 2, "fallback": 1}
+    assert len(r["warnings"]) == 1 and "broken on purpose" in r["warnings"][0]
+
+
 def test_a_trials_figures_do_not_depend_on_the_trials_beside_it():
     """What makes the device split exact: the first 2 of 840 trials alone give every figure
     the 840 give them. XLA:CPU hands a reduction of 4096 elements or more to YNNPACK, which
