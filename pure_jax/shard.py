@@ -143,10 +143,11 @@ class jit:
                tuple(_abstract(x) for x in jax.tree_util.tree_leaves(dynamic)))
         per_device = self._programs.setdefault(key, {})
         if device not in per_device:
-            per_device[device] = self._load(next(iter(per_device.values())), device) if per_device else None
-            if per_device[device] is None:
-                per_device[device] = self._jitted.lower(*args).compile()
+            compiled = self._load(next(iter(per_device.values())), device) if per_device else None
+            if compiled is None:
+                compiled = self._jitted.lower(*args).compile()
                 COMPILE_COUNTS["compiled"] += 1
+            per_device[device] = compiled
         return per_device[device](*dynamic)
 
     @staticmethod

@@ -12,16 +12,18 @@ SCRIPT = os.path.join(os.path.dirname(__file__), "scripts", "multiprocess_scale.
 TWO_DEVICES = {"XLA_FLAGS": "--xla_force_host_platform_device_count=2"}
 
 
-def _run(args, env_extra=None):
+def _run(args, env_extra=None, script=SCRIPT):
     env = {k: v for k, v in os.environ.items() if k != "XLA_FLAGS"}
     env.update(env_extra or {})
-    return subprocess.Popen([sys.executable, SCRIPT, *args], env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+    return subprocess.Popen([sys.executable, script, *args], env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                             text=True)
 
 
 def _wait(p, timeout=900):
+    """The process's stdout, once it has exited with status 0."""
     out, err = p.communicate(timeout=timeout)
     assert p.returncode == 0, err[-3000:]
+    return out
 
 
 def _free_port():
@@ -101,11 +103,8 @@ def test_shard_jit_compiles_once_for_two_devices_and_falls_back_to_a_compile_eac
     is ``jax.jit``'s on the device it was given. With loading broken, the second device
     compiles its own, the results stay right, and one warning says so."""
     import json
-    out = subprocess.run([sys.executable, os.path.join(os.path.dirname(__file__), "scripts", "shard_jit_two_devices.py")],
-                         env={**{k: v for k, v in os.environ.items() if k != "XLA_FLAGS"}, **TWO_DEVICES},
-                         capture_output=True, text=True, timeout=300)
-    assert out.returncode == 0, out.stderr[-3000:]
-    r = json.loads(out.stdout.strip().splitlines()[-1])
+    out = _wait(_run([], TWO_DEVICES, os.path.join(os.path.dirname(SCRIPT), "shard_jit_two_devices.py")), timeout=300)
+    r = json.loads(out.strip().splitlines()[-1])
     assert r["devices"] == [[0], [1], [0]] and r["equal"] == [True, True, True]
     assert r["counts"] == {"compiled": 1, "loaded": 1}
     assert r["broken_equal"] == [True, True]
