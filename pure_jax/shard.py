@@ -21,8 +21,10 @@ from __future__ import annotations
 
 import collections
 import functools
+import hashlib
 import io
 import warnings
+import zlib
 
 import jax
 import jax.numpy as jnp
@@ -100,9 +102,11 @@ def over_devices(fn, shared, batched):
     return [first(fn(*mine_shared, *mine)) if pad else fn(*mine_shared, *mine) for pad, mine_shared, mine in calls]
 
 
-#: How many XLA compiles :class:`jit` functions made in this process for several devices, and
-#: how many of those devices loaded another one's executable instead (``"loaded"``) or, that
-#: failing, compiled their own (``"fallback"``).
+#: How many XLA compiles :class:`jit` functions made in this process for several devices
+#: (``"compiled"``), how many devices loaded another local device's executable instead
+#: (``"loaded"``), how many programs came compiled from another jax.distributed process
+#: (``"received"``), and how many devices compiled their own because loading or receiving
+#: failed (``"fallback"``).
 COMPILE_COUNTS = collections.Counter()
 
 
@@ -126,12 +130,21 @@ class jit:
     own binary) are ``jax.jit``'s own calls. Static arguments are positional only and come
     first in the key, by value; the others by pytree structure and abstract value. Loading
     uses JAX's executable pickling with its device references remapped (private API of jax
-    0.10); if it fails, the device compiles its own program and a warning says so."""
+    0.10); if it fails, the device compiles its own program and a warning says so.
+
+    Across jax.distributed processes the same holds: the first process to ask for a program
+    compiles it and publishes it in the coordination service's key-value store, and the
+    others, lowering the same program, wait for it and load it instead of compiling it too
+    (JAX's ``jax_share_binary_between_hosts`` does this for programs that span processes
+    only; ours run on one device each). Only processes on like CPUs share
+    (:func:`_share_key`). tests/test_scale.py counts it in two processes on loopback."""
 
     def __init__(self, fun, static_argnums=(), **jit_kwargs):
         self._static = tuple(sorted(static_argnums))
         self._jitted = jax.jit(fun, static_argnums=self._static, **jit_kwargs)
+        self._options = repr(sorted(jit_kwargs.items()))   # part of a program's name across processes
         self._programs: dict = {}   # key -> {device: jax.stages.Compiled}, first compiled first
+        self._blobs: dict = {}      # key -> the program's serialised executable (bytes)
         functools.update_wrapper(self, fun)
 
     def __call__(self, *args):
@@ -143,30 +156,138 @@ class jit:
                tuple(_abstract(x) for x in jax.tree_util.tree_leaves(dynamic)))
         per_device = self._programs.setdefault(key, {})
         if device not in per_device:
-            compiled = self._load(next(iter(per_device.values())), device) if per_device else None
+            compiled = self._rebind(key, device) if per_device else None
             if compiled is None:
-                compiled = self._jitted.lower(*args).compile()
-                COMPILE_COUNTS["compiled"] += 1
+                compiled = self._compile(key, args, device)
+            else:
+                COMPILE_COUNTS["loaded"] += 1
             per_device[device] = compiled
         return per_device[device](*dynamic)
 
-    @staticmethod
-    def _load(compiled, device):
-        """``compiled``'s executable bound to ``device`` instead of its own, or None if that fails."""
+    def _blob(self, key) -> bytes:
+        """The program's executable, serialised (once: and an executable loaded from a blob
+        cannot be serialised again, its code would be missing)."""
+        if key not in self._blobs:
+            self._blobs[key] = _serialize(next(iter(self._programs[key].values())))
+        return self._blobs[key]
+
+    def _rebind(self, key, device):
+        """The program's executable bound to ``device``, or None if that fails."""
+        first = next(iter(self._programs[key].values()))
         try:
-            from jax.experimental import serialize_executable
-            blob, in_tree, out_tree = serialize_executable.serialize(compiled)
-            unloaded, args_info, no_kwargs = _unpickle_onto(blob, device)
-            loaded = jax.stages.Compiled(unloaded.load(), [], in_tree.unflatten(args_info), out_tree,
-                                         no_kwargs=no_kwargs)
-        except Exception as e:  # noqa: BLE001: any failure here means "compile it instead"
-            if not COMPILE_COUNTS["fallback"]:
-                warnings.warn(f"pure_jax.shard.jit: could not load a compiled program onto {device} "
-                              f"({type(e).__name__}: {e}); each device compiles its own", stacklevel=3)
-            COMPILE_COUNTS["fallback"] += 1
+            blob = self._blob(key)
+        except Exception as e:  # noqa: BLE001
+            _fallback(f"could not serialise a compiled program ({type(e).__name__}: {e})")
             return None
-        COMPILE_COUNTS["loaded"] += 1
-        return loaded
+        return _load(blob, jax.tree_util.tree_structure(first.args_info), first.out_tree, device)
+
+    def _compile(self, key, args, device):
+        """The program for ``device``: compiled here or, in a jax.distributed run, by the first
+        process to ask for it and received from that process (:func:`_share_key`)."""
+        lowered = self._jitted.lower(*args)
+        client = _distributed_client()
+        name = _share_key(lowered, self._options) if client is not None else None
+        if name is not None and client.key_value_increment(name + "/claims", 1) > 1:
+            blob = _receive(client, name)
+            compiled = None if blob is None else _load(
+                blob, jax.tree_util.tree_structure(lowered.args_info), lowered.out_tree, device)
+            if compiled is not None:
+                self._blobs[key] = blob
+                COMPILE_COUNTS["received"] += 1
+                return compiled
+            name = None   # compiled here, for this process alone
+        compiled = lowered.compile()
+        COMPILE_COUNTS["compiled"] += 1
+        if name is not None:
+            self._programs[key][device] = compiled
+            try:
+                blob = self._blob(key)
+            except Exception:  # noqa: BLE001: an empty blob tells the others to compile their own
+                blob = b""
+            client.key_value_set_bytes(name, zlib.compress(blob))
+        return compiled
+
+
+def _serialize(compiled) -> bytes:
+    from jax.experimental import serialize_executable
+    return serialize_executable.serialize(compiled)[0]
+
+
+def _load(blob: bytes, in_tree, out_tree, device):
+    """The serialised executable ``blob`` (:func:`_serialize`) bound to ``device``, or None if
+    that fails (:func:`_fallback`)."""
+    try:
+        unloaded, args_info, no_kwargs = _unpickle_onto(blob, device)
+        return jax.stages.Compiled(unloaded.load(), [], in_tree.unflatten(args_info), out_tree, no_kwargs=no_kwargs)
+    except Exception as e:  # noqa: BLE001: any failure here means "compile it instead"
+        _fallback(f"could not load a compiled program onto {device} ({type(e).__name__}: {e})")
+        return None
+
+
+def _fallback(why: str) -> None:
+    """Counts a device that compiles its own program after all; warns the first time."""
+    if not COMPILE_COUNTS["fallback"]:
+        warnings.warn(f"pure_jax.shard.jit: {why}; each device compiles its own", stacklevel=5)
+    COMPILE_COUNTS["fallback"] += 1
+
+
+#: How long a process waits for another one's compiled program (ms): as long as it waits for
+#: the others at :func:`gather`, since the other process is compiling the same program.
+SHARE_WAIT_MS = 30 * 60 * 1000
+
+
+def _distributed_client():
+    """jax.distributed's client when this process is one of several, else None."""
+    from jax._src import distributed
+    return distributed.global_state.client if jax.process_count() > 1 else None
+
+
+@functools.cache
+def _host_cpu() -> str | None:
+    """The host CPU's model and feature flags (Linux's /proc/cpuinfo), or None where unknown.
+
+    XLA:CPU compiles for the CPU it runs on (LLVM's host features), so only processes on CPUs
+    of the same model and features may share a program: another CPU could lack an instruction
+    it uses."""
+    try:
+        with open("/proc/cpuinfo") as f:
+            lines = f.read().split("\n\n")[0].splitlines()
+    except OSError:
+        return None
+    wanted = [ln for ln in lines if ln.split(":")[0].strip() in ("vendor_id", "model name", "flags", "Features")]
+    return "\n".join(wanted) or None
+
+
+def _share_key(lowered, options: str) -> str | None:
+    """The name processes share a compiled program under: a hash of everything the executable
+    depends on (the program's StableHLO, the jit options, the JAX and XLA versions and the host
+    CPU), so that processes running the same program with the same shapes on like CPUs meet
+    on it (the device it runs on is not part of it: the receiver binds the executable to its
+    own). None where the host CPU is unknown: then every process compiles its own."""
+    host = _host_cpu()
+    if host is None:
+        return None
+    import jaxlib
+    h = hashlib.sha256()
+    for part in (jax.__version__, jaxlib.__version__, jax.devices()[0].client.platform_version, host, options,
+                 lowered.as_text()):
+        h.update(part.encode())
+        h.update(b"\0")
+    return f"pure_jax.shard.jit/{h.hexdigest()}"
+
+
+def _receive(client, name: str) -> bytes | None:
+    """The serialised program another process compiled and published under ``name``, or None
+    (:func:`_fallback`)."""
+    try:
+        blob = zlib.decompress(client.blocking_key_value_get_bytes(name, SHARE_WAIT_MS))
+    except Exception as e:  # noqa: BLE001: not received means "compile it here"
+        _fallback(f"did not receive a compiled program from another process ({type(e).__name__}: {e})")
+        return None
+    if not blob:
+        _fallback("the process that compiled a program could not send it")
+        return None
+    return blob
 
 
 def _sole_committed_cpu_device(tree):

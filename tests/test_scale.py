@@ -86,15 +86,19 @@ def test_the_tuners_objective_and_gradient_over_two_processes_of_two_devices_agr
         np.testing.assert_allclose(m["grad"], one["grad"], rtol=1e-6, atol=0, err_msg="grad")
 
 
-def test_each_program_compiles_once_per_process_however_many_devices_run_it(runs):
+def test_each_program_compiles_once_however_many_devices_and_processes_run_it(runs):
     """The script runs 3 programs (the closed loop, for the trial table and the tuner's
-    no-shared-control reference; the exact objective; the forward gradient). Process 0 runs all
-    3 on both its devices (its 6 trials 1 + 1 a call, the tuner's 2 trials 1 + 1), so each
-    compiles once and is loaded once onto the other device; process 1 runs only the loop on
-    both (the tuner's lone trial runs on its first device)."""
+    no-shared-control reference; the exact objective; the forward gradient), with the same
+    shapes in both processes. Each is compiled by one of the two processes and received by the
+    other (whichever asks first compiles it). Process 0 runs all 3 on both its devices (its 6
+    trials 1 + 1 a call, the tuner's 2 trials 1 + 1), so it loads each once onto its other
+    device; process 1 runs only the loop on both (the tuner's lone trial runs on its first
+    device)."""
     _, multi = runs
-    counts = [{k: int(m[f"compile_{k}"]) for k in ("compiled", "loaded", "fallback")} for m in multi]
-    assert counts == [{"compiled": 3, "loaded": 3, "fallback": 0}, {"compiled": 3, "loaded": 1, "fallback": 0}]
+    counts = [{k: int(m[f"compile_{k}"]) for k in ("compiled", "received", "loaded", "fallback")} for m in multi]
+    assert [c["compiled"] + c["received"] for c in counts] == [3, 3]
+    assert sum(c["compiled"] for c in counts) == 3
+    assert [c["loaded"] for c in counts] == [3, 1] and [c["fallback"] for c in counts] == [0, 0]
 
 
 def test_shard_jit_compiles_once_for_two_devices_and_falls_back_to_a_compile_each():
@@ -110,6 +114,22 @@ def test_shard_jit_compiles_once_for_two_devices_and_falls_back_to_a_compile_eac
     assert r["broken_equal"] == [True, True]
     assert r["broken_counts"] == {"compiled": 2, "fallback": 1}
     assert len(r["warnings"]) == 1 and "broken on purpose" in r["warnings"][0]
+
+
+def test_shard_jit_compiles_once_for_two_processes():
+    """The toy program in two jax.distributed processes of two devices each: one process
+    compiles it and the other receives it (whichever asks first compiles), and each loads it
+    onto its second device; every result is ``jax.jit``'s."""
+    import json
+    addr = f"127.0.0.1:{_free_port()}"
+    script = os.path.join(os.path.dirname(SCRIPT), "shard_jit_two_devices.py")
+    procs = [_run([addr, "2", str(i)], TWO_DEVICES, script) for i in range(2)]
+    reports = [json.loads(_wait(p, timeout=300).strip().splitlines()[-1]) for p in procs]
+    for r in reports:
+        assert r["equal"] == [True, True, True]
+        assert r["counts"]["loaded"] == 1 and r["counts"].get("fallback", 0) == 0
+        assert r["counts"].get("compiled", 0) + r["counts"].get("received", 0) == 1
+    assert sorted(r["counts"].get("compiled", 0) for r in reports) == [0, 1]
 
 
 def test_a_trials_figures_do_not_depend_on_the_trials_beside_it():

@@ -48,6 +48,6 @@ pop = jnp.stack([jnp.asarray(z0), jnp.asarray(z0) + 0.5])
 fit, ci = problem.exact_population(pop, 0)
 value, grad, exact, ci_g = problem.smooth_value_and_grad(jnp.asarray(z0), 0, 0.05)
 np.savez(sys.argv[1], processes=jax.process_count(), devices=jax.local_device_count(),
-         **{f"compile_{k}": shard.COMPILE_COUNTS[k] for k in ("compiled", "loaded", "fallback")},
+         **{f"compile_{k}": shard.COMPILE_COUNTS[k] for k in ("compiled", "received", "loaded", "fallback")},
          **{f"trial_{k}": v for k, v in res.items()},
          fit=fit, ci=ci, value=value, grad=grad, exact=exact, ci_g=ci_g)

@@ -2,16 +2,24 @@
 XLA_FLAGS=--xla_force_host_platform_device_count=2): one compile, loaded onto the other
 device, the results jax.jit's; and, with the loading broken, a warning and a compile per device.
 
-usage: shard_jit_two_devices.py  (prints one JSON line)
+As one of two jax.distributed processes (COORDINATOR 2 PROCESS_ID), each process runs the toy
+program on both its devices: one process compiles it, the other receives it, and each loads it
+onto its second device.
+
+usage: shard_jit_two_devices.py [COORDINATOR NUM_PROCESSES PROCESS_ID]  (prints one JSON line)
 """
 import json
+import sys
 import warnings
 
-import jax
-import jax.numpy as jnp
-import numpy as np
-
 from pure_jax import shard
+
+if len(sys.argv) > 1:
+    shard.initialize(sys.argv[1], int(sys.argv[2]), int(sys.argv[3]))
+
+import jax  # noqa: E402
+import jax.numpy as jnp  # noqa: E402
+import numpy as np  # noqa: E402
 
 
 def scaled_sum(scale, x, offset):   # scale static, offset a Python number
@@ -26,6 +34,9 @@ outs = [toy(3.0, jax.device_put(x, d), 0.5) for d in (d0, d1, d0)]
 report = {"devices": [sorted(d.id for d in y.devices()) for y in outs],
           "equal": [bool(np.array_equal(np.asarray(y), want)) for y in outs],
           "counts": dict(shard.COMPILE_COUNTS)}
+if jax.process_count() > 1:
+    print(json.dumps(report))
+    sys.exit(0)
 # a new static value is a new program; with loading broken, the second device compiles its own
 shard.COMPILE_COUNTS.clear()
 shard._unpickle_onto = lambda blob, device: (_ for _ in ()).throw(RuntimeError("broken on purpose"))
