@@ -1,12 +1,14 @@
 """The closed loop's box culling (pure_jax.sim._scan_boxes, _contact_boxes) changes nothing:
 the controller's output from the culled scan equals the full scan's, and culled trials give
 the same collision counts and (up to float rounding) the same metrics as the full loop."""
+import dataclasses
 import functools
 
 import jax
 import jax.numpy as jnp
 import numpy as np
 
+import shared_runs
 from optimise import trials
 from pure_jax import papf
 from pure_jax import params as P
@@ -67,14 +69,13 @@ def test_culled_scan_leaves_the_controller_output_unchanged():
 
 
 def test_culled_loop_matches_the_full_loop():
-    specs = [world_course.load_course(n) for n in ("st_narrow", "zz_wide")]
-    courses = world_course.stack_courses(specs)
-    profiles = rider_profile.sample_population(jax.random.key(2), "all", 3)
-    table = trials.trial_table(3, 2, 1, (sim.MODE_NO_SC, sim.MODE_SC))
-    cfg = sim.SimConfig(max_seconds=6.0)
-    full_cfg = sim.SimConfig(max_seconds=6.0, cull_boxes=0, contact_boxes=0)
-    res = trials.run_trials(cfg, P.controller_params(), profiles, courses, table, seed=5, progress=False)
-    ref = trials.run_trials(full_cfg, P.controller_params(), profiles, courses, table, seed=5, progress=False)
+    """The shared 12 trials (tests/shared_runs.py: 6 s on st_narrow and zz_wide) with the
+    default culls and with none."""
+    profiles, courses, table = shared_runs.two_course_inputs()
+    full_cfg = dataclasses.replace(shared_runs.LOOP, cull_boxes=0, contact_boxes=0)
+    res = shared_runs.two_course_results()
+    ref = trials.run_trials(full_cfg, P.controller_params(), profiles, courses, table, seed=shared_runs.TRIAL_SEED,
+                            progress=False)
     for k in ("Ci", "Ct", "Cm", "failures", "completed", "fell", "diverged"):
         np.testing.assert_array_equal(res[k], ref[k], err_msg=k)
     assert np.all(res["cull_misses"] == 0) and np.all(ref["cull_misses"] == 0)   # exact on every period

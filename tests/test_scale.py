@@ -8,6 +8,8 @@ import sys
 import numpy as np
 import pytest
 
+import shared_runs
+
 SCRIPT = os.path.join(os.path.dirname(__file__), "scripts", "multiprocess_scale.py")
 TWO_DEVICES = {"XLA_FLAGS": "--xla_force_host_platform_device_count=2"}
 
@@ -34,19 +36,21 @@ def _free_port():
 
 @pytest.fixture(scope="module")
 def runs(tmp_path_factory):
-    """One process of one device beside two jax.distributed processes on loopback of two
-    devices each, all three at once (a run of the script is mostly tracing and compiling, so
-    one run of three covers the device split and the process split, the trials and the tuner,
-    at about half the time of a run for each)."""
+    """Two jax.distributed processes on loopback of two devices each (a run of the script is
+    mostly tracing and compiling: one run covers the device split and the process split, the
+    trials and the tuner), beside this process's one-device figures of the same inputs
+    (tests/shared_runs.py: the 12 trials other tests run too, and the tiny tuning job's)."""
     tmp = tmp_path_factory.mktemp("scale")
     addr = f"127.0.0.1:{_free_port()}"
-    paths = [str(tmp / f"p{i}.npz") for i in range(2)] + [str(tmp / "one.npz")]
-    procs = [_run([paths[i], addr, "2", str(i)], TWO_DEVICES) for i in range(2)] + [_run([paths[2]])]
-    for p in procs:
-        _wait(p)
-    one = dict(np.load(paths[2]))
-    assert int(one["processes"]) == 1 and int(one["devices"]) == 1
-    multi = [dict(np.load(path)) for path in paths[:2]]
+    paths = [str(tmp / f"p{i}.npz") for i in range(2)]
+    procs = [_run([paths[i], addr, "2", str(i)], TWO_DEVICES) for i in range(2)]
+    try:   # while they trace and compile (this process's programs are compiled already, or soon)
+        one = {f"trial_{k}": v for k, v in shared_runs.two_course_results().items()}
+        one.update(shared_runs.tuner_figures(shared_runs.tiny_problem()))
+    finally:
+        for p in procs:
+            _wait(p)
+    multi = [dict(np.load(path)) for path in paths]
     for m in multi:
         assert int(m["processes"]) == 2 and int(m["devices"]) == 2
     return one, multi
@@ -56,16 +60,16 @@ def _assert_same(a, b):
     """Every figure of every trial, counts and continuous ones alike, bit for bit."""
     assert set(a) == set(b)
     for k in a:
-        if k not in ("devices", "processes") and not k.startswith("compile_"):
-            np.testing.assert_array_equal(a[k], b[k], err_msg=k)
+        np.testing.assert_array_equal(a[k], b[k], err_msg=k)
 
 
 def test_trials_over_two_processes_of_two_devices_are_one_devices_bit_for_bit(runs):
-    """12 trials, 6 a process and 3 a device: every TrialResult field of every trial, gathered
-    in trial order by each process, equals what one device in one process gives."""
+    """12 trials, 6 a process and 1 + 1 a call between the devices: every TrialResult field of
+    every trial, gathered in trial order by each process, equals what one device in one process
+    gives them in one batch."""
     one, multi = runs
     trial_fields = lambda r: {k: v for k, v in r.items() if k.startswith("trial_")}
-    assert trial_fields(one)
+    assert len(one["trial_Ci"]) == 12
     for m in multi:
         _assert_same(trial_fields(one), trial_fields(m))
 
@@ -139,7 +143,15 @@ def test_a_trials_figures_do_not_depend_on_the_trials_beside_it():
     limits, x 72 boxes are all past 4096, 2 trials are not): such sums are reductions.sum.
     (Before, the route length differed in every trial, and a few trials' intrusiveness,
     oscillation and peak speed.) A trial alone gets the same figures too. (Two trials, not
-    more: a lone trial runs as two copies of it, so both small runs are one compiled program.)"""
+    more: a lone trial runs as two copies of it, so both small runs are one compiled program.)
+
+    Not every batch: over 6 s on st_narrow and zz_wide, 12 trials got the same figures in
+    batches of 12, 24 and 96, and other last bits (intrusiveness, oscillation, clearance...) in
+    batches of 512 and 840 (session 16, `python -m bench.batch_dependence`). The controller's strip sums
+    over the beams are jnp.sum, which YNNPACK adds in an order that changes between those
+    sizes; as reductions.sums they agreed, but made the closed loop 8 % slower and the smooth
+    objective 55 % (bench.ab). The device split stays exact where the per-device shape does not
+    depend on the device count (run_trials' chunk) and in the tuner's batches (tens of trials)."""
     import jax
     import jax.numpy as jnp
     from optimise import trials

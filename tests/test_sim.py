@@ -1,14 +1,13 @@
 """The closed loop (pure_jax.sim): conversions and accounting worked by hand, and
 properties of the loop that follow from the spec (mode 0 passes the rider's command)."""
-import jax
 import jax.numpy as jnp
 import numpy as np
 import pytest
 
+import shared_runs
 from optimise import trials
 from pure_jax import params as P
 from pure_jax import sim
-from pure_jax.rider import profile as rider_profile
 from pure_jax.world import course as world_course
 
 
@@ -35,14 +34,11 @@ def test_command_conversion_by_hand():
 
 @pytest.fixture(scope="module")
 def short_trials():
-    specs = [world_course.load_course("st_narrow"), world_course.load_course("zz_wide")]
-    courses = world_course.stack_courses(specs)
-    profiles = rider_profile.sample_population(jax.random.key(1), "all", 2)
-    table = trials.trial_table(2, 2, 1, (sim.MODE_NO_SC, sim.MODE_SC))
-    cfg = sim.SimConfig(max_seconds=4.0)
-    res = trials.run_trials(cfg, P.controller_params(), profiles, courses, table, seed=3, progress=False)
-    again = trials.run_trials(cfg, P.controller_params(), profiles, courses, table, seed=3, progress=False)
-    return table, res, again
+    """The shared 12 trials (tests/shared_runs.py), and the same run again."""
+    profiles, courses, table = shared_runs.two_course_inputs()
+    again = trials.run_trials(shared_runs.LOOP, P.controller_params(), profiles, courses, table,
+                              seed=shared_runs.TRIAL_SEED, progress=False)
+    return table, shared_runs.two_course_results(), again
 
 
 def test_mode_zero_passes_the_riders_command(short_trials):
@@ -61,4 +57,4 @@ def test_loop_is_finite_moves_forward_and_is_reproducible(short_trials):
         np.testing.assert_array_equal(v, again[k], err_msg=k)
     assert np.all(res["diverged"] == 0)
     assert np.all(res["progress"] > 0.3)  # riders get going within 4 s
-    assert np.all(res["sim_time"] <= 4.0 + 1e-4)
+    assert np.all(res["sim_time"] <= shared_runs.LOOP.max_seconds + 1e-4)

@@ -1,6 +1,5 @@
 """Tuning (optimise.tune): bounded parameters, gradients against finite differences,
 resume after an interruption, and clean refusals."""
-import dataclasses
 import os
 
 import jax
@@ -8,6 +7,7 @@ import jax.numpy as jnp
 import numpy as np
 import pytest
 
+import shared_runs
 from optimise import objective, tune
 from pure_jax import params as P
 from pure_jax import sim
@@ -85,18 +85,12 @@ def test_smooth_objective_gradient_matches_central_differences():
             assert abs(g[i] - fd) <= 0.05 * abs(fd), (n, g[i], fds[i])
 
 
-def _tiny_cfg():
-    return dataclasses.replace(tune.TuneConfig.quick(), steps=2, riders=2, train_courses=("gen:st:1",),
-                               courses_per_step=1, max_seconds=1.0, popsize=4, eval_every=1)
-
-
 def test_smooth_value_is_the_mean_of_the_steps_smooth_terms():
     """Problem.smooth_value (bench's tuner-step ratio times it against the gradient step):
     the mean over the step's valid trials of the smooth objective, worked out here from the
     step's rollouts through objective.combine, and refused at temperature 0."""
-    cfg = _tiny_cfg()
-    prof = rider_profile.sample_population(jax.random.key(1), "mwcu", 2)
-    problem = tune.Problem(cfg, prof, NAMES, P.defaults(), objective.GROUP_WEIGHTS["mwcu"], seed=3)
+    problem = shared_runs.tiny_problem()   # its programs, as tests/test_scale.py's reference runs them
+    cfg = problem.cfg
     z = jnp.asarray(tune.from_values(P.defaults(), NAMES))
     got = problem.smooth_value(z, 0, 0.05)
     table = problem.step_table(0)
@@ -111,9 +105,7 @@ def test_smooth_value_is_the_mean_of_the_steps_smooth_terms():
 
 
 def test_resume_after_interruption_gives_the_same_parameters(tmp_path, monkeypatch):
-    cfg = _tiny_cfg()
-    prof = rider_profile.sample_population(jax.random.key(1), "mwcu", 2)
-    problem = tune.Problem(cfg, prof, NAMES, P.defaults(), objective.GROUP_WEIGHTS["mwcu"], seed=3)
+    problem = shared_runs.tiny_problem()   # its programs, as tests/test_scale.py's reference runs them
     full = tune.run_method(problem, "es", str(tmp_path / "a"), "mwcu", resume=False, progress=False)
 
     real_save = tune.save_checkpoint
