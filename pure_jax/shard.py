@@ -199,12 +199,16 @@ class jit:
                 COMPILE_COUNTS["received"] += 1
                 return compiled
             name = None   # compiled here, for this process alone
-        compiled = lowered.compile()
+        try:
+            compiled = lowered.compile()
+        except BaseException:
+            if name is not None:   # the others compile their own (and likely fail alike) rather than wait
+                client.key_value_set_bytes(name, zlib.compress(b""))
+            raise
         COMPILE_COUNTS["compiled"] += 1
         if name is not None:
-            self._programs[key][device] = compiled
             try:
-                blob = self._blob(key)
+                blob = self._blobs[key] = _serialize(compiled)
             except Exception:  # noqa: BLE001: an empty blob tells the others to compile their own
                 blob = b""
             client.key_value_set_bytes(name, zlib.compress(blob))
@@ -272,7 +276,7 @@ def _share_key(lowered, options: str) -> str | None:
         return None
     import jaxlib
     h = hashlib.sha256()
-    for part in (jax.__version__, jaxlib.__version__, jax.devices()[0].client.platform_version, host, options,
+    for part in (jax.__version__, jaxlib.__version__, jax.local_devices()[0].client.platform_version, host, options,
                  lowered.as_text()):
         h.update(part.encode())
         h.update(b"\0")
