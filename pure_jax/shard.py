@@ -182,7 +182,7 @@ class jit:
         except Exception as e:  # noqa: BLE001
             _fallback(f"could not serialise a compiled program ({type(e).__name__}: {e})")
             return None
-        return _load(blob, jax.tree_util.tree_structure(first.args_info), first.out_tree, device)
+        return _load(blob, first, device)
 
     def _compile(self, key, args, device):
         """The program for ``device``: compiled here or, in a jax.distributed run, by the first
@@ -192,8 +192,7 @@ class jit:
         name = _share_key(lowered, self._options) if client is not None else None
         if name is not None and client.key_value_increment(name + "/claims", 1) > 1:
             blob = _receive(client, name)
-            compiled = None if blob is None else _load(
-                blob, jax.tree_util.tree_structure(lowered.args_info), lowered.out_tree, device)
+            compiled = None if blob is None else _load(blob, lowered, device)
             if compiled is not None:
                 self._blobs[key] = blob
                 COMPILE_COUNTS["received"] += 1
@@ -220,12 +219,15 @@ def _serialize(compiled) -> bytes:
     return serialize_executable.serialize(compiled)[0]
 
 
-def _load(blob: bytes, in_tree, out_tree, device):
+def _load(blob: bytes, stage, device):
     """The serialised executable ``blob`` (:func:`_serialize`) bound to ``device``, or None if
-    that fails (:func:`_fallback`)."""
+    that fails (:func:`_fallback`). ``stage`` (the program's ``Lowered`` or a ``Compiled`` of
+    it) gives its argument and output trees, which the blob does not hold."""
     try:
         unloaded, args_info, no_kwargs = _unpickle_onto(blob, device)
-        return jax.stages.Compiled(unloaded.load(), [], in_tree.unflatten(args_info), out_tree, no_kwargs=no_kwargs)
+        in_tree = jax.tree_util.tree_structure(stage.args_info)
+        return jax.stages.Compiled(unloaded.load(), [], in_tree.unflatten(args_info), stage.out_tree,
+                                   no_kwargs=no_kwargs)
     except Exception as e:  # noqa: BLE001: any failure here means "compile it instead"
         _fallback(f"could not load a compiled program onto {device} ({type(e).__name__}: {e})")
         return None

@@ -11,6 +11,7 @@ import pytest
 import shared_runs
 
 SCRIPT = os.path.join(os.path.dirname(__file__), "scripts", "multiprocess_scale.py")
+TOY_SCRIPT = os.path.join(os.path.dirname(__file__), "scripts", "shard_jit_two_devices.py")
 TWO_DEVICES = {"XLA_FLAGS": "--xla_force_host_platform_device_count=2"}
 
 
@@ -26,6 +27,12 @@ def _wait(p, timeout=900):
     out, err = p.communicate(timeout=timeout)
     assert p.returncode == 0, err[-3000:]
     return out
+
+
+def _report(p):
+    """The JSON line a toy-script process printed last, once it has exited with status 0."""
+    import json
+    return json.loads(_wait(p, timeout=300).strip().splitlines()[-1])
 
 
 def _free_port():
@@ -110,9 +117,7 @@ def test_shard_jit_compiles_once_for_two_devices_and_falls_back_to_a_compile_eac
     the second loads that executable, a third call on the first device reuses it; each result
     is ``jax.jit``'s on the device it was given. With loading broken, the second device
     compiles its own, the results stay right, and one warning says so."""
-    import json
-    out = _wait(_run([], TWO_DEVICES, os.path.join(os.path.dirname(SCRIPT), "shard_jit_two_devices.py")), timeout=300)
-    r = json.loads(out.strip().splitlines()[-1])
+    r = _report(_run([], TWO_DEVICES, TOY_SCRIPT))
     assert r["devices"] == [[0], [1], [0]] and r["equal"] == [True, True, True]
     assert r["counts"] == {"compiled": 1, "loaded": 1}
     assert r["broken_equal"] == [True, True]
@@ -124,11 +129,8 @@ def test_shard_jit_compiles_once_for_two_processes():
     """The toy program in two jax.distributed processes of two devices each: one process
     compiles it and the other receives it (whichever asks first compiles), and each loads it
     onto its second device; every result is ``jax.jit``'s."""
-    import json
     addr = f"127.0.0.1:{_free_port()}"
-    script = os.path.join(os.path.dirname(SCRIPT), "shard_jit_two_devices.py")
-    procs = [_run([addr, "2", str(i)], TWO_DEVICES, script) for i in range(2)]
-    reports = [json.loads(_wait(p, timeout=300).strip().splitlines()[-1]) for p in procs]
+    reports = [_report(p) for p in [_run([addr, "2", str(i)], TWO_DEVICES, TOY_SCRIPT) for i in range(2)]]
     for r in reports:
         assert r["equal"] == [True, True, True]
         assert r["counts"]["loaded"] == 1 and r["counts"].get("fallback", 0) == 0
