@@ -164,6 +164,31 @@ def test_closed_form_equals_lagrangian_autodiff():
             np.testing.assert_allclose(plane.horizontal_jacobian(p, q), jac, rtol=1e-5, atol=1e-6)
 
 
+def test_symmetric_solve_and_its_derivatives_match_a_general_solver():
+    """plane._solve_sym3 (adjugate, with its own forward derivative dx = M^-1 (db - dM x))
+    against numpy's LU solve, and its forward and reverse derivatives against central
+    differences of that solve (float64)."""
+    rng = np.random.default_rng(7)
+    g = rng.standard_normal((3, 3))
+    m = g @ g.T + 2.0 * np.eye(3)                    # SPD, like the mass matrix
+    b = rng.standard_normal(3)
+    dm = rng.standard_normal((3, 3))
+    dm = dm + dm.T                                   # a symmetric direction
+    db = rng.standard_normal(3)
+    entries = lambda a: (a[0, 0], a[0, 1], a[0, 2], a[1, 1], a[1, 2], a[2, 2])
+    h = 1e-6
+    fd = (np.linalg.solve(m + h * dm, b + h * db) - np.linalg.solve(m - h * dm, b - h * db)) / (2 * h)
+    with jax.enable_x64(True):
+        x, dx = jax.jvp(plane._solve_sym3, (*entries(jnp.asarray(m)), jnp.asarray(b)),
+                        (*entries(jnp.asarray(dm)), jnp.asarray(db)))
+        w = jnp.asarray([0.3, -1.2, 0.7])
+        grad_b = jax.grad(lambda bb: w @ plane._solve_sym3(*entries(jnp.asarray(m)), bb))(jnp.asarray(b))
+    np.testing.assert_allclose(np.asarray(x), np.linalg.solve(m, b), rtol=1e-12)
+    np.testing.assert_allclose(np.asarray(dx), fd, rtol=1e-6, atol=1e-9)
+    # reverse mode (the transposed forward rule): d(w . x)/db = M^-T w
+    np.testing.assert_allclose(np.asarray(grad_b), np.linalg.solve(m.T, np.asarray(w)), rtol=1e-12)
+
+
 def test_gains_designed_from_model():
     g = lqr.GAINS
     assert g.k.shape == (2, 4) and np.all(np.isfinite(np.asarray(g.k)))

@@ -26,7 +26,8 @@ Generalised forces (virtual work):
 M(q) q_ddot = Q + dL/dq - (d^2 L / dq_dot dq) q_dot, with M = d^2 L / dq_dot^2: by jax autodiff
 of L in :func:`accelerations_autodiff` (the derivation), and the same equations written out in
 :func:`accelerations` (the fast path the reduced model runs: 2x the throughput; a test holds the
-two equal). The 3x3 system (symmetric positive definite) is solved by the adjugate.
+two equal). The 3x3 system (symmetric positive definite) is solved by the adjugate
+(:func:`_solve_sym3`, with its own forward derivative).
 """
 from __future__ import annotations
 
@@ -67,20 +68,34 @@ def mass_matrix(p: PlaneParams, q):
     return jax.hessian(lagrangian, argnums=2)(p, q, jnp.zeros_like(q))
 
 
-def _solve3(a, b):
-    """Solves a 3x3 system by the adjugate (a is SPD here, det > 0)."""
-    c00 = a[1, 1] * a[2, 2] - a[1, 2] * a[2, 1]
-    c01 = a[1, 2] * a[2, 0] - a[1, 0] * a[2, 2]
-    c02 = a[1, 0] * a[2, 1] - a[1, 1] * a[2, 0]
-    c10 = a[0, 2] * a[2, 1] - a[0, 1] * a[2, 2]
-    c11 = a[0, 0] * a[2, 2] - a[0, 2] * a[2, 0]
-    c12 = a[0, 1] * a[2, 0] - a[0, 0] * a[2, 1]
-    c20 = a[0, 1] * a[1, 2] - a[0, 2] * a[1, 1]
-    c21 = a[0, 2] * a[1, 0] - a[0, 0] * a[1, 2]
-    c22 = a[0, 0] * a[1, 1] - a[0, 1] * a[1, 0]
-    det = a[0, 0] * c00 + a[0, 1] * c01 + a[0, 2] * c02
-    adj = jnp.array([[c00, c10, c20], [c01, c11, c21], [c02, c12, c22]])
+def _adjugate_sym3(m00, m01, m02, m11, m12, m22):
+    """The adjugate (symmetric) and determinant of [[m00, m01, m02], [m01, m11, m12], [m02, m12, m22]]."""
+    c00, c01, c02 = m11 * m22 - m12 * m12, m12 * m02 - m01 * m22, m01 * m12 - m11 * m02
+    c11, c12, c22 = m00 * m22 - m02 * m02, m01 * m02 - m00 * m12, m00 * m11 - m01 * m01
+    det = m00 * c00 + m01 * c01 + m02 * c02
+    return jnp.array([[c00, c01, c02], [c01, c11, c12], [c02, c12, c22]]), det
+
+
+@jax.custom_jvp
+def _solve_sym3(m00, m01, m02, m11, m12, m22, b):
+    """Solves M x = b for the symmetric 3x3 M of these entries (SPD here, det > 0) by the adjugate."""
+    adj, det = _adjugate_sym3(m00, m01, m02, m11, m12, m22)
     return adj @ b / det
+
+
+@_solve_sym3.defjvp
+def _solve_sym3_jvp(primals, tangents):
+    """dx = M^-1 (db - dM x), with the primal's adjugate: two small products instead of the
+    derivatives of six cofactors and the determinant, and no (3, 3) array of tangents (the
+    forward gradient laid that out by copies). Linear in the tangents: reverse mode transposes it."""
+    *m, b = primals
+    d00, d01, d02, d11, d12, d22, db = tangents
+    adj, det = _adjugate_sym3(*m)
+    x = adj @ b / det
+    dm_x = jnp.stack([d00 * x[0] + d01 * x[1] + d02 * x[2],
+                      d01 * x[0] + d11 * x[1] + d12 * x[2],
+                      d02 * x[0] + d12 * x[1] + d22 * x[2]])
+    return x, adj @ (db - dm_x) / det
 
 
 def horizontal_points(p: PlaneParams, q):
@@ -98,7 +113,7 @@ def accelerations_autodiff(p: PlaneParams, q, qd, tau, tau_rider, force, q_extra
     mixed = jax.jvp(lambda qq: dl_dqd(qq, qd), (q,), (qd,))[1]
     m = jax.jacfwd(lambda vv: dl_dqd(q, vv))(qd)
     rhs = generalized_forces(p, q, qd, tau, tau_rider, force) + q_extra + dl_dq - mixed
-    return _solve3(m, rhs)
+    return _solve_sym3(m[0, 0], m[0, 1], m[0, 2], m[1, 1], m[1, 2], m[2, 2], rhs)
 
 
 def horizontal_jacobian(p: PlaneParams, q):
@@ -135,7 +150,6 @@ def accelerations(p: PlaneParams, q, qd, tau, tau_rider, force, q_extra=0.0):
     m22 = mt * d ** 2 + p.i_torso
     m12 = m22 + mt * h * d * ca
     m11 = p.m_body * p.l_body ** 2 + p.i_body + mt * (h ** 2 + d ** 2 + 2 * h * d * ca) + p.i_torso
-    m = jnp.array([[m00, m01, m02], [m01, m11, m12], [m02, m12, m22]])
     # partial derivatives of M (only m01, m02, m11, m12 vary)
     d01_t, d01_a = -r * (big_a * st + c * sta), -r * c * sta
     d02 = -r * c * sta                      # same for theta and alpha
@@ -153,7 +167,7 @@ def accelerations(p: PlaneParams, q, qd, tau, tau_rider, force, q_extra=0.0):
     coriolis = mdot_qd - jnp.stack([jnp.zeros_like(half_t), half_t, half_a])
     dv = p.g * jnp.stack([jnp.zeros_like(st), -(big_a * st + c * sta), -c * sta])
     rhs = generalized_forces(p, q, qd, tau, tau_rider, force) + q_extra - coriolis - dv
-    return _solve3(m, rhs)
+    return _solve_sym3(m00, m01, m02, m11, m12, m22, rhs)
 
 
 def linearize_locked(p: PlaneParams):
