@@ -8,7 +8,6 @@ them under ``vmap``).
 """
 from __future__ import annotations
 
-import json
 import math
 import os
 from typing import Any, Mapping, NamedTuple

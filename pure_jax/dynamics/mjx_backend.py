@@ -24,7 +24,6 @@ from typing import NamedTuple
 
 import jax
 import jax.numpy as jnp
-import numpy as np
 
 from pure_jax.dynamics import lqr
 from pure_jax.dynamics import robot as _robot
