@@ -33,8 +33,10 @@ def worker(tree: str, batch: int, seconds: float, loop_batch: int) -> None:
     fns, z = gradient_programs(batch, seconds)
     progs = {k: (fns[k], (z,)) for k in ("value", "forward")}
     if loop_batch:
+        from pure_jax import sim
         _, _, fn, inputs = loop_program("reduced", loop_batch, 1.0)
-        progs["loop"] = (jax.jit(fn), inputs)
+        options = getattr(sim, "loop_compiler_options", lambda: None)()   # a base tree may predate them
+        progs["loop"] = (jax.jit(fn, compiler_options=options), inputs)
     out = {k: jax.block_until_ready(f(*a)) for k, (f, a) in progs.items()}
     import pure_jax
     assert os.path.dirname(os.path.dirname(os.path.abspath(pure_jax.__file__))) == os.path.abspath(tree), pure_jax.__file__

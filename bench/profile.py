@@ -88,8 +88,11 @@ def profile(batch: int, seconds: float, top: int, program: str = "loop", by: str
     import jax
     from bench.run import gradient_programs, loop_program
     if program == "loop":
+        from pure_jax import sim
         _, _, fn, inputs = loop_program("reduced", batch, seconds)
-        fn = jax.jit(fn)   # under a trace the rollout is the one-device program on the whole batch
+        # under a trace the rollout is the one-device program on the whole batch (an outer jit's
+        # compile options are the ones that count: the loop's own)
+        fn = jax.jit(fn, compiler_options=sim.loop_compiler_options())
     else:   # the smooth objective ("value") or its gradient ("forward", "reverse"), as bench times them
         fns, z = gradient_programs(batch, seconds)
         fn, inputs = fns[program], (z,)

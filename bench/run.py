@@ -214,7 +214,8 @@ def gradient_programs(batch: int = 128, seconds: float = 2.0):
 
     return {"value": jax.jit(value),
             "forward": jax.jit(jax.jacfwd(value), compiler_options=sim.gradient_compiler_options()),
-            "reverse": jax.jit(jax.grad(lambda zz: value(zz, cfg_rev))), "exact": jax.jit(exact)}, z
+            "reverse": jax.jit(jax.grad(lambda zz: value(zz, cfg_rev))),
+            "exact": jax.jit(exact, compiler_options=sim.loop_compiler_options())}, z
 
 
 class Timed(NamedTuple):

@@ -25,9 +25,7 @@ from __future__ import annotations
 
 import dataclasses
 import datetime
-import functools
 import hashlib
-import json
 import os
 import pickle
 import sys
@@ -284,14 +282,8 @@ def _smooth_value_impl(sim_cfg, names, base, w, z, prof, courses, keys, ref, tem
 _smooth_value = shard.jit(_smooth_value_impl, static_argnums=(0, 1, 2, 3))
 
 
-@functools.lru_cache(maxsize=None)
-def _smooth_vg_jit():
-    # built on first use: the compile options depend on the backend, started by then
-    return shard.jit(_smooth_vg_impl, static_argnums=(0, 1, 2, 3), compiler_options=sim.gradient_compiler_options())
-
-
-def _smooth_vg(*args):
-    return _smooth_vg_jit()(*args)
+# (the compile options depend on the backend: shard.jit asks for them at the first call)
+_smooth_vg = shard.jit(_smooth_vg_impl, static_argnums=(0, 1, 2, 3), compiler_options=sim.gradient_compiler_options)
 
 
 def _exact_population_impl(sim_cfg, names, base, w, zs, prof, courses, keys, ref):
@@ -306,7 +298,8 @@ def _exact_population_impl(sim_cfg, names, base, w, zs, prof, courses, keys, ref
     return tuple(x.reshape(n_pop, n).T for x in (total, valid, res["Ci"]))
 
 
-_exact_population = shard.jit(_exact_population_impl, static_argnums=(0, 1, 2, 3))
+_exact_population = shard.jit(_exact_population_impl, static_argnums=(0, 1, 2, 3),
+                              compiler_options=sim.loop_compiler_options)
 
 
 # -- checkpoints -----------------------------------------------------------------------

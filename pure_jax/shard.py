@@ -144,14 +144,37 @@ class jit:
 
     def __init__(self, fun, static_argnums=(), **jit_kwargs):
         self._static = tuple(sorted(static_argnums))
-        self._jitted = jax.jit(fun, static_argnums=self._static, **jit_kwargs)
-        self._options = repr(sorted(jit_kwargs.items()))   # part of a program's name across processes
+        self._fun, self._jit_kwargs = fun, jit_kwargs
+        self._jitted_fn = None      # jax.jit's function, built at the first call (:attr:`_jitted`)
+        self._options = None        # its options' repr: part of a program's name across processes
         self._programs: dict = {}   # key -> {device: jax.stages.Compiled}, first compiled first
         self._blobs: dict = {}      # key -> the program's serialised executable (bytes)
         functools.update_wrapper(self, fun)
 
+    @property
+    def _jitted(self):
+        """``jax.jit``'s function, built at the first call: ``compiler_options`` may be given
+        as a function of no arguments, called then (after the backend started: options that
+        depend on the platform, :func:`pure_jax.sim.loop_compiler_options`)."""
+        if self._jitted_fn is None:
+            kwargs = dict(self._jit_kwargs)
+            if callable(kwargs.get("compiler_options")):
+                kwargs["compiler_options"] = kwargs["compiler_options"]()
+            self._jitted_fn = jax.jit(self._fun, static_argnums=self._static, **kwargs)
+            self._options = repr(sorted(kwargs.items()))
+        return self._jitted_fn
+
+    @functools.cached_property
+    def _nested(self):
+        """``jax.jit``'s function without compile options, for calls inside another jit (JAX
+        takes compile options from the outermost jit alone, and refuses them on a nested one)."""
+        kwargs = {k: v for k, v in self._jit_kwargs.items() if k != "compiler_options"}
+        return jax.jit(self._fun, static_argnums=self._static, **kwargs)
+
     def __call__(self, *args):
         dynamic = [a for i, a in enumerate(args) if i not in self._static]
+        if any(isinstance(x, jax.core.Tracer) for x in jax.tree_util.tree_leaves(dynamic)):
+            return self._nested(*args)
         device = _sole_committed_cpu_device(dynamic) if n_local() > 1 else None
         if device is None:
             return self._jitted(*args)

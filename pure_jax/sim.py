@@ -240,6 +240,25 @@ def gradient_compiler_options():
     return dict(GRADIENT_CPU_COMPILER_OPTIONS) if jax.default_backend() == "cpu" else None
 
 
+#: XLA compile options of the exact closed loop's programs on the CPU (``pure_jax.shard.jit(...,
+#: compiler_options=loop_compiler_options)``): floating-point min and max without NaN
+#: propagation. XLA:CPU's default min and max return NaN when either operand is NaN, a
+#: compare, a NaN test and a select each; the scan's slab test takes four of them a beam-box
+#: pair. With the fast form the scan alone ran about 16 % faster and the loop at batch 1024 about
+#: 8 to 11 % (one process, in turns, session 20), with bit-identical results: on operands that
+#: are not NaN both forms give the same value. The loop's NaNs (beams that dropped out, a state
+#: gone non-finite) are tested for (``isnan``, ``isfinite``) before any min or max reads them;
+#: tests/test_replay.py replays the node's log of NaN and infinite beams through the controller
+#: compiled with these options. (The smooth objective and its gradients ran the same with them:
+#: they keep XLA's defaults.)
+LOOP_CPU_COMPILER_OPTIONS = {"xla_cpu_enable_fast_min_max": True}
+
+
+def loop_compiler_options():
+    """:data:`LOOP_CPU_COMPILER_OPTIONS` on the CPU backend, else None (XLA's defaults)."""
+    return dict(LOOP_CPU_COMPILER_OPTIONS) if jax.default_backend() == "cpu" else None
+
+
 def _is_number(x) -> bool:
     return isinstance(x, (int, float)) and not isinstance(x, bool)
 
@@ -661,11 +680,11 @@ def batched_rollout(cfg: SimConfig, params: ControllerParams, mode, profile, cou
     return outs[0] if len(outs) == 1 else shard.concat(outs)
 
 
-@functools.partial(shard.jit, static_argnums=(0, 6, 7))   # cfg, temperature, record
+@functools.partial(shard.jit, static_argnums=(0, 6, 7), compiler_options=loop_compiler_options)   # cfg, temperature, record
 def _batched_static(cfg, params, mode, profile, course, key, temperature, record):
     return _vmapped(cfg, record, params, mode, profile, course, key, temperature)
 
 
-@functools.partial(shard.jit, static_argnums=(0, 7))   # cfg, record
+@functools.partial(shard.jit, static_argnums=(0, 7), compiler_options=loop_compiler_options)   # cfg, record
 def _batched(cfg, params, mode, profile, course, key, temperature, record):
     return _vmapped(cfg, record, params, mode, profile, course, key, jnp.asarray(temperature, _float()))

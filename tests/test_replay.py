@@ -4,6 +4,7 @@ The reference (tests/reference_node.py) is a plain-Python, float64, beam-by-beam
 transcription of onboard.md. targets.md: replay matches it to 1e-3 rad/s on >= 99.5 % of
 ticks in all four modes with NaN and inf beams; we check every tick.
 """
+import importlib
 import os
 import subprocess
 import sys
@@ -14,7 +15,7 @@ import numpy as np
 import pytest
 
 import reference_node as ref
-from pure_jax import cli
+from pure_jax import cli, sim
 from pure_jax.papf import replay
 from pure_jax.papf.replay import OUTPUT_ARRAYS, load_log, replay_log
 from pure_jax.params import controller_params
@@ -66,6 +67,21 @@ def test_replay_matches_reference_node(log, mode, pset):
             assert np.sum(np.abs(expected["vel_cmd"][:, 2] - log["usr_cmd"][:, 2]) > 1e-3) >= 5
     if mode in (1, 3):
         assert 10 <= np.count_nonzero(expected["alarm"]) < len(expected["alarm"])
+
+
+def test_controller_compiled_as_the_closed_loop_matches_reference_node(log, monkeypatch):
+    """The closed loop's programs compile with ``sim.LOOP_CPU_COMPILER_OPTIONS`` (min and max
+    without NaN propagation). Compiled so, the controller still matches the node on this log's
+    NaN, +-inf, zero and empty scans, with the spin and alarm thresholds in play."""
+    if jax.default_backend() != "cpu":
+        pytest.skip("the options are XLA:CPU's")
+    module = importlib.import_module("pure_jax.papf.replay")   # (the package's `replay` is the function)
+    run = jax.jit(module._run, static_argnames=("temperature",), compiler_options=sim.LOOP_CPU_COMPILER_OPTIONS)
+    monkeypatch.setattr(module, "_run_static_t", run)
+    expected = ref.node_replay(SPIN_ALARM, log, 3)
+    out = replay_log(controller_params(SPIN_ALARM), log, 3)
+    assert fraction_within(out, expected, 1e-3) == 1.0
+    assert 10 <= np.count_nonzero(np.asarray(out["alarm"])) < len(expected["alarm"])
 
 
 def test_replay_with_override_matches_reference(log):
