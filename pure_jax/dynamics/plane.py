@@ -46,6 +46,16 @@ def _points(p: PlaneParams, q):
     return x0, body, torso
 
 
+def trig(q):
+    """(cos, sin) of the plane's angles (theta, theta + alpha, alpha), (3,) each: what the
+    closed-form functions below read. The reduced model computes them once per derivative
+    evaluation and passes them (``trig_q=``, :func:`pure_jax.dynamics.reduced._planes_trig`):
+    XLA:CPU otherwise recomputed the sines in every element of the arrays those functions stack
+    (session 20, docs/throughput_log.md)."""
+    th, al = q[1], q[2]
+    return jnp.stack([jnp.cos(th), jnp.cos(th + al), jnp.cos(al)]), jnp.stack([jnp.sin(th), jnp.sin(th + al), jnp.sin(al)])
+
+
 def lagrangian(p: PlaneParams, q, qd):
     x0, body, torso = _points(p, q)
     # velocities by forward-mode differentiation of the positions along qd
@@ -57,10 +67,11 @@ def lagrangian(p: PlaneParams, q, qd):
     return t - v
 
 
-def generalized_forces(p: PlaneParams, q, qd, tau, tau_rider, force):
-    th, al = q[1], q[2]
+def generalized_forces(p: PlaneParams, q, qd, tau, tau_rider, force, trig_q=None):
+    al = q[2]
+    cos_th = jnp.cos(q[1]) if trig_q is None else trig_q[0][0]
     return jnp.stack([-tau + force * p.r,
-                      tau + force * p.l_base * jnp.cos(th),
+                      tau + force * p.l_base * cos_th,
                       tau_rider - p.k_trunk * al - p.c_trunk * qd[2]])
 
 
@@ -98,10 +109,14 @@ def _solve_sym3_jvp(primals, tangents):
     return x, adj @ (db - dm_x) / det
 
 
-def horizontal_points(p: PlaneParams, q):
-    """Horizontal positions of the body COM and the torso COM (2,)."""
-    _, body, torso = _points(p, q)
-    return jnp.stack([body[0], torso[0]])
+def horizontal_points(p: PlaneParams, q, trig_q=None):
+    """Horizontal positions of the body COM and the torso COM (2,) (``trig_q``: :func:`trig` of q)."""
+    if trig_q is None:
+        _, body, torso = _points(p, q)
+        return jnp.stack([body[0], torso[0]])
+    _, (st, sta, _) = trig_q
+    x0 = p.r * q[0]
+    return jnp.stack([x0 + p.l_body * st, x0 + p.h_seat * st + p.d_torso * sta])
 
 
 def accelerations_autodiff(p: PlaneParams, q, qd, tau, tau_rider, force, q_extra=0.0):
@@ -116,16 +131,15 @@ def accelerations_autodiff(p: PlaneParams, q, qd, tau, tau_rider, force, q_extra
     return _solve_sym3(m[0, 0], m[0, 1], m[0, 2], m[1, 1], m[1, 2], m[2, 2], rhs)
 
 
-def horizontal_jacobian(p: PlaneParams, q):
-    """d(horizontal_points)/dq (2, 3), closed form."""
-    th, al = q[1], q[2]
-    ct, cta = jnp.cos(th), jnp.cos(th + al)
-    z = jnp.zeros_like(th)
+def horizontal_jacobian(p: PlaneParams, q, trig_q=None):
+    """d(horizontal_points)/dq (2, 3), closed form (``trig_q``: :func:`trig` of q)."""
+    (ct, cta, _), _ = trig(q) if trig_q is None else trig_q
+    z = jnp.zeros_like(ct)
     return jnp.stack([jnp.stack([p.r + z, p.l_body * ct, z]),
                       jnp.stack([p.r + z, p.h_seat * ct + p.d_torso * cta, p.d_torso * cta])])
 
 
-def accelerations(p: PlaneParams, q, qd, tau, tau_rider, force, q_extra=0.0):
+def accelerations(p: PlaneParams, q, qd, tau, tau_rider, force, q_extra=0.0, trig_q=None):
     """q_ddot of one plane, the same equations in closed form (fast path of the reduced model).
 
     M = [[m00, m01, m02], [m01, m11, m12], [m02, m12, m22]] with A = m_body l + m_torso h,
@@ -134,16 +148,14 @@ def accelerations(p: PlaneParams, q, qd, tau, tau_rider, force, q_extra=0.0):
     m11 = m_body l^2 + I_body + m_torso (h^2 + d^2 + 2 h d cos(al)) + I_torso,
     m12 = m_torso (d^2 + h d cos(al)) + I_torso, m22 = m_torso d^2 + I_torso;
     Coriolis/centripetal terms M_dot qd - 1/2 d(qd' M qd)/dq; gravity dV/dq.
-    ``q_extra`` (3,) adds generalised forces (e.g. the yawing frame's).
+    ``q_extra`` (3,) adds generalised forces (e.g. the yawing frame's); ``trig_q``: :func:`trig` of q.
     """
-    th, al = q[1], q[2]
     dth, dal = qd[1], qd[2]
     r, mt, d, h = p.r, p.m_torso, p.d_torso, p.h_seat
     big_a = p.m_body * p.l_body + mt * h
     c = mt * d
-    ct, st = jnp.cos(th), jnp.sin(th)
-    cta, sta = jnp.cos(th + al), jnp.sin(th + al)
-    ca, sa = jnp.cos(al), jnp.sin(al)
+    trig_q = trig(q) if trig_q is None else trig_q
+    (ct, cta, ca), (st, sta, sa) = trig_q
     m00 = (p.m_ball + p.m_body + mt) * r ** 2 + p.i_ball
     m01 = r * (big_a * ct + c * cta)
     m02 = r * c * cta
@@ -166,7 +178,7 @@ def accelerations(p: PlaneParams, q, qd, tau, tau_rider, force, q_extra=0.0):
     half_a = d01_a * qd[0] * qd[1] + d02 * qd[0] * qd[2] + 0.5 * d11_a * qd[1] ** 2 + d12_a * qd[1] * qd[2]
     coriolis = mdot_qd - jnp.stack([jnp.zeros_like(half_t), half_t, half_a])
     dv = p.g * jnp.stack([jnp.zeros_like(st), -(big_a * st + c * sta), -c * sta])
-    rhs = generalized_forces(p, q, qd, tau, tau_rider, force) + q_extra - coriolis - dv
+    rhs = generalized_forces(p, q, qd, tau, tau_rider, force, trig_q) + q_extra - coriolis - dv
     return _solve_sym3(m00, m01, m02, m11, m12, m22, rhs)
 
 

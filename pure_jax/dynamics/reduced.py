@@ -68,6 +68,19 @@ def init(rider: _robot.RiderBody, pose) -> ReducedState:
                         jnp.bool_(False), jnp.bool_(False))
 
 
+def _planes_trig(q):
+    """:func:`plane.trig` of both planes' q (2, 3): (cos, sin), (2, 3) each.
+
+    The six angles go through cos and sin as one array of 8 (two zeros of padding), so that a
+    batch of riders is a whole number of 8-lane vectors: XLA:CPU's vector loop and its scalar
+    remainder round cos and sin apart in the last bit, and a rider's figures would otherwise
+    depend on where in the batch it sits (tests/test_scale.py)."""
+    th, al = q[:, 1], q[:, 2]
+    ang = jnp.concatenate([th, th + al, al, jnp.zeros(2, q.dtype)])
+    planes = lambda v: jnp.stack([v[0:2], v[2:4], v[4:6]], axis=-1)
+    return planes(jnp.cos(ang)), planes(jnp.sin(ang))
+
+
 def _deriv(pps, iz, y, tau, tau_rider, force_robot):
     q, qd, yaw, yaw_rate, pos = y
     yaw_acc = tau[2] / iz
@@ -75,17 +88,18 @@ def _deriv(pps, iz, y, tau, tau_rider, force_robot):
     # body and torso COMs sit rho = (rho_x, rho_y) off the ball's vertical; in the turning frame
     # each feels m * (yaw_acc * (rho_y, -rho_x) + 2 yaw_rate * (rho_dot_y, -rho_dot_x)
     # + yaw_rate^2 * rho): generalised forces through each COM's horizontal Jacobian.
-    jac = jax.vmap(plane.horizontal_jacobian)(pps, q)                                                # (2, 2, 3)
-    rho = jax.vmap(plane.horizontal_points)(pps, q) - (pps.r * q[:, 0])[:, None]                     # (2, 2)
+    trig = _planes_trig(q)              # the planes' cos and sin, (2, 3) each: computed once for all below
+    jac = jax.vmap(plane.horizontal_jacobian)(pps, q, trig)                                          # (2, 2, 3)
+    rho = jax.vmap(plane.horizontal_points)(pps, q, trig) - (pps.r * q[:, 0])[:, None]               # (2, 2)
     rho_d = jnp.einsum("pkj,pj->pk", jac[:, :, 1:], qd[:, 1:])
     masses = jnp.stack([pps.m_body, pps.m_torso], axis=-1)                                           # (2, 2)
     fx = masses[0] * (yaw_acc * rho[1] + 2 * yaw_rate * rho_d[1] + yaw_rate ** 2 * rho[0])
     fy = masses[1] * (-yaw_acc * rho[0] - 2 * yaw_rate * rho_d[0] + yaw_rate ** 2 * rho[1])
     q_extra = jnp.einsum("pk,pkj->pj", jnp.stack([fx, fy]), jac)
     # the yaw motor turns the body about its own (tilted) z axis: tilt components of that torque
-    tilt = q[:, 1]
-    tau_planes = tau[:2] + tau[2] * jnp.stack([jnp.sin(tilt[1]), -jnp.sin(tilt[0])])
-    qdd = jax.vmap(plane.accelerations)(pps, q, qd, tau_planes, tau_rider, force_robot, q_extra)
+    sin_tilt = trig[1][:, 0]
+    tau_planes = tau[:2] + tau[2] * jnp.stack([sin_tilt[1], -sin_tilt[0]])
+    qdd = jax.vmap(plane.accelerations)(pps, q, qd, tau_planes, tau_rider, force_robot, q_extra, trig)
     r = pps.r[0]
     # robot-frame ball velocity turns with the robot (world momentum unchanged by yaw)
     qdd = qdd.at[0, 0].add(yaw_rate * qd[1, 0]).at[1, 0].add(-yaw_rate * qd[0, 0])
