@@ -164,6 +164,22 @@ def test_closed_form_equals_lagrangian_autodiff():
             np.testing.assert_allclose(plane.horizontal_jacobian(p, q), jac, rtol=1e-5, atol=1e-6)
 
 
+def test_both_planes_trig_is_each_planes_trig():
+    """reduced._planes_trig (both planes' cos and sin as one padded array) against plane.trig of
+    each plane, and against numpy: plane by plane, angle by angle (theta, theta + alpha, alpha)."""
+    from pure_jax.dynamics import reduced
+    q = jnp.asarray([[0.3, -0.2, 0.5], [-1.0, 0.1, -0.4]], jnp.float32)
+    cos, sin = reduced._planes_trig(q)
+    for p in range(2):
+        c1, s1 = plane.trig(q[p])
+        th, al = float(q[p, 1]), float(q[p, 2])
+        want = np.array([th, th + al, al])
+        np.testing.assert_allclose(np.asarray(cos[p]), np.asarray(c1), rtol=0, atol=1e-7)
+        np.testing.assert_allclose(np.asarray(sin[p]), np.asarray(s1), rtol=0, atol=1e-7)
+        np.testing.assert_allclose(np.asarray(cos[p]), np.cos(want), atol=1e-6)
+        np.testing.assert_allclose(np.asarray(sin[p]), np.sin(want), atol=1e-6)
+
+
 def test_symmetric_solve_and_its_derivatives_match_a_general_solver():
     """plane._solve_sym3 (adjugate, with its own forward derivative dx = M^-1 (db - dM x))
     against numpy's LU solve, and its forward and reverse derivatives against central

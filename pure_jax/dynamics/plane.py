@@ -111,10 +111,7 @@ def _solve_sym3_jvp(primals, tangents):
 
 def horizontal_points(p: PlaneParams, q, trig_q=None):
     """Horizontal positions of the body COM and the torso COM (2,) (``trig_q``: :func:`trig` of q)."""
-    if trig_q is None:
-        _, body, torso = _points(p, q)
-        return jnp.stack([body[0], torso[0]])
-    _, (st, sta, _) = trig_q
+    _, (st, sta, _) = trig(q) if trig_q is None else trig_q
     x0 = p.r * q[0]
     return jnp.stack([x0 + p.l_body * st, x0 + p.h_seat * st + p.d_torso * sta])
 
