@@ -145,24 +145,29 @@ class jit:
     def __init__(self, fun, static_argnums=(), **jit_kwargs):
         self._static = tuple(sorted(static_argnums))
         self._fun, self._jit_kwargs = fun, jit_kwargs
-        self._jitted_fn = None      # jax.jit's function, built at the first call (:attr:`_jitted`)
-        self._options = None        # its options' repr: part of a program's name across processes
         self._programs: dict = {}   # key -> {device: jax.stages.Compiled}, first compiled first
         self._blobs: dict = {}      # key -> the program's serialised executable (bytes)
         functools.update_wrapper(self, fun)
 
-    @property
+    @functools.cached_property
+    def _kwargs(self) -> dict:
+        """``jax.jit``'s keyword arguments, fixed at the first call: ``compiler_options`` may be
+        given as a function of no arguments, called then (after the backend started: options
+        that depend on the platform, :func:`pure_jax.sim.loop_compiler_options`)."""
+        kwargs = dict(self._jit_kwargs)
+        if callable(kwargs.get("compiler_options")):
+            kwargs["compiler_options"] = kwargs["compiler_options"]()
+        return kwargs
+
+    @functools.cached_property
     def _jitted(self):
-        """``jax.jit``'s function, built at the first call: ``compiler_options`` may be given
-        as a function of no arguments, called then (after the backend started: options that
-        depend on the platform, :func:`pure_jax.sim.loop_compiler_options`)."""
-        if self._jitted_fn is None:
-            kwargs = dict(self._jit_kwargs)
-            if callable(kwargs.get("compiler_options")):
-                kwargs["compiler_options"] = kwargs["compiler_options"]()
-            self._jitted_fn = jax.jit(self._fun, static_argnums=self._static, **kwargs)
-            self._options = repr(sorted(kwargs.items()))
-        return self._jitted_fn
+        """``jax.jit``'s function, built at the first call."""
+        return jax.jit(self._fun, static_argnums=self._static, **self._kwargs)
+
+    @property
+    def _options(self) -> str:
+        """The jit options' repr: part of a program's name across processes."""
+        return repr(sorted(self._kwargs.items()))
 
     @functools.cached_property
     def _nested(self):

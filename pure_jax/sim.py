@@ -244,8 +244,9 @@ def gradient_compiler_options():
 #: compiler_options=loop_compiler_options)``): floating-point min and max without NaN
 #: propagation. XLA:CPU's default min and max return NaN when either operand is NaN, a
 #: compare, a NaN test and a select each; the scan's slab test takes four of them a beam-box
-#: pair. With the fast form the scan alone ran about 16 % faster and the loop at batch 1024 about
-#: 8 to 11 % (one process, in turns, session 20), with bit-identical results: on operands that
+#: pair. With the fast form the scan alone ran about 16 % faster and the loop at batch 1024 took
+#: 0.83 to 0.93 of the time at best (medians 0.89 to 1.00; one process, in turns, session 20,
+#: docs/throughput_log.md), with bit-identical results: on operands that
 #: are not NaN both forms give the same value. The loop's NaNs (beams that dropped out, a state
 #: gone non-finite) are tested for (``isnan``, ``isfinite``) before any min or max reads them;
 #: tests/test_replay.py replays the node's log of NaN and infinite beams through the controller
