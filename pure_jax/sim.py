@@ -380,12 +380,36 @@ def _cull_exact(cfg: SimConfig, params, strip, near, ranges):
     culled range that did not drop out, grown by the margin, which holds 8 sigma of noise).
     Those rank first, so it kept them all when there are at most ``cfg.cull_boxes`` of them.
     (The period's speed bound is checked after its ticks.)"""
+    return jnp.sum(strip | (near <= _critical_reach(cfg, params, ranges))) <= cfg.cull_boxes
+
+
+def _critical_reach(cfg: SimConfig, params, ranges):
+    """How far from the robot a box can hold the alarm's critical point of a scan that reads
+    ``ranges`` (:func:`_cull_exact`): min(R + pad, 5 alarm_thre_upper + pad) plus the margin.
+    Non-decreasing in every range: a scan of more boxes (lower ranges) reaches no further."""
     m = _cull_margin(cfg)
     pad = _pad_max(params)
     r_alarm = 5.0 * jnp.maximum(params.alarm_thre_upper, 0.0) + pad + m
     least = jnp.min(jnp.where(jnp.isnan(ranges), jnp.inf, ranges))
-    reach = jnp.minimum(least + pad + m, r_alarm)
-    return jnp.sum(strip | (near <= reach)) <= cfg.cull_boxes
+    return jnp.minimum(least + pad + m, r_alarm)
+
+
+def _scan_what_matters(cfg: SimConfig, params, boxes, near, n_strip, pose, angles, reads):
+    """The exact controller's scan of the culled boxes (in :func:`_scan_boxes`' order: those
+    meeting the strips, then the nearest), stopped where the rest cannot matter: after the
+    ``n_strip`` strip boxes, once the next box lies beyond :func:`_critical_reach` of the ranges
+    scanned so far as the controller reads them (``reads``: with the period's noise). Those
+    ranges only fall as boxes are added, and so does the reach, so every box that
+    :func:`_cull_exact` finds in reach of the final scan was scanned, and the controller gets
+    what the scan of all ``cfg.cull_boxes`` gives it (tests/test_cull.py). Most periods need
+    far fewer boxes (on the study's courses a median of 17 of 40 over 30 s trials, at most 9 in
+    the first second). The smooth controller reads beams outside the regions too: it scans all
+    ``cfg.cull_boxes``. Returns (ranges (N,), the boxes scanned ())."""
+    def more(ranges, n):
+        nxt = near[jnp.minimum(n, near.shape[0] - 1)]
+        return (n < n_strip) | (nxt <= _critical_reach(cfg, params, reads(ranges)))
+
+    return world_scan.scan_ordered(*boxes, pose, angles, more)
 
 
 def _contact_boxes(cfg: SimConfig, g: _Geo, course, pos, speed):
@@ -527,12 +551,18 @@ def _scan_period(cfg: SimConfig, params, mode, temperature, profile, course, tes
     exact = jnp.bool_(True)   # the cull keeps every box that matters (else counted: cull_misses)
     culled = 0 < cfg.cull_boxes < nb
     contacts_culled = 0 < cfg.contact_boxes < nb
+    noisy = cfg.scan_sigma > 0 or cfg.scan_dropout > 0
+    noise = (world_scan.noise_draws(k_noise, angles.shape, jnp.float32, cfg.scan_sigma, cfg.scan_dropout)
+             if noisy else None)
+    reads = (lambda r: world_scan.apply_noise(noise, r)) if noisy else (lambda r: r)
     if culled:
         idx, strip, near = _scan_boxes(cfg, params, g, course, pose3, speed)
         scan_boxes = tuple(x[idx] for x in scan_boxes)
-    ranges = world_scan.scan_trig(*scan_boxes, pose3, angles)
-    if cfg.scan_sigma > 0 or cfg.scan_dropout > 0:
-        ranges = world_scan.add_noise(k_noise, ranges, cfg.scan_sigma, cfg.scan_dropout)
+    if culled and _is_number(temperature) and temperature <= 0:
+        ranges, _ = _scan_what_matters(cfg, params, scan_boxes, near[idx], jnp.sum(strip), pose3, angles, reads)
+    else:
+        ranges = world_scan.scan_trig(*scan_boxes, pose3, angles)
+    ranges = reads(ranges)
     if culled:   # from the ranges the controller reads: dropped beams (NaN) never hold its critical point
         exact = _cull_exact(cfg, params, strip, near, jax.lax.stop_gradient(ranges))
     # the smooth controller's scan-only terms too, once per period (at the ticks' temperature);

@@ -7,6 +7,7 @@ import functools
 import jax
 import jax.numpy as jnp
 import numpy as np
+import pytest
 
 import shared_runs
 from optimise import trials
@@ -30,30 +31,44 @@ def _poses(spec, n, rng):
 
 
 @functools.partial(jax.jit, static_argnums=0)
-def _compare(cfg, course, poses, speeds, usr, odom_dir):
+def _compare(cfg, course, poses, speeds, usr, odom_dir, keys):
+    """Per pose: whether the cull is exact there, and the controller's output from the full
+    scan, the culled scan (all cull_boxes) and the exact loop's scan of what matters of them
+    (sim._scan_what_matters), each read with the same noise (cfg's), and the boxes that scan
+    tested."""
     params = P.controller_params()
     g = sim._geometry(course)
 
-    def one(pose, speed, u, od):
+    def one(pose, speed, u, od, key):
+        noise = world_scan.noise_draws(key, ANGLES.shape, jnp.float32, cfg.scan_sigma, cfg.scan_dropout)
+        reads = lambda r: world_scan.apply_noise(noise, r)
         idx, strip, near = sim._scan_boxes(cfg, params, g, course, pose, speed)
         sub = course._replace(box_center=course.box_center[idx], box_half=course.box_half[idx],
                               box_yaw=course.box_yaw[idx], box_mask=course.box_mask[idx])
-        culled = world_scan.scan(sub, pose, ANGLES)
+        culled = reads(world_scan.scan(sub, pose, ANGLES))
         exact = sim._cull_exact(cfg, params, strip, near, culled)
-        full = papf.prepare_scan(params, world_scan.scan(course, pose, ANGLES), ANGLES)
-        cull = papf.prepare_scan(params, culled, ANGLES)
+        boxes = (sub.box_center, sub.box_half, jnp.cos(sub.box_yaw), jnp.sin(sub.box_yaw), sub.box_mask)
+        ordered, n_scanned = sim._scan_what_matters(cfg, params, boxes, near[idx], jnp.sum(strip), pose, ANGLES,
+                                                    reads)
+        features = lambda r: papf.prepare_scan(params, r, ANGLES)
+        full = features(reads(world_scan.scan(course, pose, ANGLES)))
         # any speed the period can reach (the cull's speed bound), any rider command
         odom = od * (speed + sim.SPEED_MARGIN * jnp.abs(od[0]))
         tick = lambda f: papf.tick_prepared(params, papf.init_state(), f, u, odom, sim.MODE_SC)[1]
-        return exact, tick(full), tick(cull)
+        return exact, tick(full), tick(features(culled)), tick(features(reads(ordered))), n_scanned
 
-    return jax.vmap(one)(poses, speeds, usr, odom_dir)
+    return jax.vmap(one)(poses, speeds, usr, odom_dir, keys)
 
 
-def test_culled_scan_leaves_the_controller_output_unchanged():
+@pytest.mark.parametrize("cfg", [CFG, dataclasses.replace(CFG, scan_sigma=0.02, scan_dropout=0.05)],
+                         ids=["noiseless", "noisy"])
+def test_culled_scan_leaves_the_controller_output_unchanged(cfg):
+    """On the study courses at random poses, speeds and commands: the culled scan and the
+    exact loop's scan of what matters of it give the controller what the full scan gives,
+    and that scan stops early (fewer boxes than the cull keeps, on average)."""
     rng = np.random.default_rng(0)
     m = P.controller_params().max_speed / P.controller_params().ball_radius
-    for name in world_course.STUDY_COURSES.values():
+    for i, name in enumerate(world_course.STUDY_COURSES.values()):
         spec = world_course.load_course(name)
         course = world_course.to_course(spec)
         n = 256
@@ -62,10 +77,18 @@ def test_culled_scan_leaves_the_controller_output_unchanged():
         usr = rng.uniform(-m, m, (n, 3)).astype(np.float32)
         od = rng.normal(0, 1, (n, 2))
         od = (od / np.linalg.norm(od, axis=1, keepdims=True) * rng.uniform(0, 1, (n, 1))).astype(np.float32)
-        exact, full, cull = _compare(CFG, course, poses, speeds, usr, od)
-        assert np.all(np.asarray(exact)), name
-        for f, c in zip(full, cull):
-            np.testing.assert_array_equal(np.asarray(f), np.asarray(c), err_msg=name)
+        keys = jax.random.split(jax.random.key(i), n)
+        exact, full, cull, ordered, n_scanned = _compare(cfg, course, poses, speeds, usr, od, keys)
+        exact = np.asarray(exact)
+        # noise grows every region by 8 sigma: now and then more boxes matter than the cull keeps
+        # (a miss the loop counts); elsewhere the outputs are the full scan's
+        assert np.all(exact) if cfg.scan_sigma == 0 else np.mean(exact) > 0.95, name
+        for f, c, o in zip(full, cull, ordered):
+            np.testing.assert_array_equal(np.asarray(f)[exact], np.asarray(c)[exact], err_msg=name)
+            np.testing.assert_array_equal(np.asarray(f)[exact], np.asarray(o)[exact], err_msg=name)
+        # (with noise far more: 8 sigma on every region, and a dropped nearest beam widens the reach)
+        if cfg.scan_sigma == 0:
+            assert np.mean(np.asarray(n_scanned)) < 0.75 * cfg.cull_boxes, name
 
 
 def test_culled_loop_matches_the_full_loop():

@@ -8,7 +8,8 @@ import numpy as np
 import pytest
 
 from pure_jax.world.course import BUILTIN_COURSES, generate_course, load_course, stack_courses, to_course
-from pure_jax.world.scan import MAX_RANGE, add_noise, beam_angles, scan, scan_local
+from pure_jax.world.scan import (MAX_RANGE, add_noise, apply_noise, beam_angles, noise_draws, scan, scan_local,
+                                 scan_ordered)
 
 N_BEAMS = 360
 ANGLE_MIN, INC, ANGLES = beam_angles(N_BEAMS)
@@ -140,6 +141,51 @@ def test_scan_local_exact_below_its_radius():
     all_boxes, rad = _scan_local(c, poses, ANGLES, 80)
     np.testing.assert_array_equal(np.asarray(all_boxes), full)
     assert np.all(np.isinf(np.asarray(rad)))
+
+
+def _boxes(c):
+    return c.box_center, c.box_half, jnp.cos(c.box_yaw), jnp.sin(c.box_yaw), c.box_mask
+
+
+@jax.jit
+def _scan_ordered_stopping_at(c, poses, stops):
+    """scan_ordered of each pose with ``more`` = fewer than its stop boxes scanned, and of
+    each pose's first stop boxes in full."""
+    def one(pose, stop):
+        ranges, n = scan_ordered(*_boxes(c), pose, ANGLES, lambda r, n: n < stop)
+        first = c._replace(box_mask=c.box_mask & (jnp.arange(c.box_mask.shape[0]) < n))
+        return ranges, n, scan(first, pose, ANGLES)
+    return jax.vmap(one)(poses, stops)
+
+
+def test_scan_ordered_scans_whole_chunks_until_told_to_stop():
+    """Under vmap each scan stops on its own: a stop of s boxes scans the first 8 ceil(s / 8)
+    (whole chunks, at most all 80), with exactly the ranges of the scan of those boxes (in the
+    same program); a stop past the last box is the full scan."""
+    spec = load_course("zz_narrow")
+    c = to_course(spec, 80, 12)
+    poses = jnp.asarray(poses_on(spec, np.random.default_rng(1), 6), jnp.float32)
+    stops = jnp.asarray([0, 1, 8, 9, 30, 200], jnp.int32)
+    ranges, n, first = (np.asarray(x) for x in _scan_ordered_stopping_at(c, poses, stops))
+    np.testing.assert_array_equal(n, [0, 8, 8, 16, 32, 80])
+    np.testing.assert_array_equal(ranges, first)
+    assert np.all(ranges[0] == MAX_RANGE)
+    # another program: XLA may contract the arithmetic otherwise (an ulp or so)
+    np.testing.assert_allclose(ranges[5], np.asarray(_scan(c, poses[5:], ANGLES))[0], atol=1e-6)
+
+
+def test_noise_is_its_draws_applied():
+    """add_noise is apply_noise of noise_draws of the same key, and a noisy range does not
+    fall as its range grows (what the closed loop's scan of what matters relies on)."""
+    key = jax.random.PRNGKey(3)
+    ranges = jnp.linspace(0.0, MAX_RANGE, 720)
+    draws = noise_draws(key, ranges.shape, jnp.float32, 0.05, 0.2)
+    np.testing.assert_array_equal(np.asarray(add_noise(key, ranges, 0.05, 0.2)),
+                                  np.asarray(apply_noise(draws, ranges)))
+    lower = apply_noise(draws, ranges - 0.03)
+    live = ~np.asarray(draws.drop)
+    assert np.all(np.asarray(lower)[live] <= np.asarray(apply_noise(draws, ranges))[live])
+    assert np.all(np.isnan(np.asarray(lower)[~live]))
 
 
 def test_scan_gradient_is_finite():

@@ -25,6 +25,7 @@ the circle once without duplicating -pi and +pi.
 from __future__ import annotations
 
 import math
+from typing import Any, NamedTuple
 
 import jax
 import jax.numpy as jnp
@@ -106,11 +107,15 @@ def _chunked(nb, arrays_fills):
     return nc, [jnp.concatenate([x, jnp.full((pad,), fill, x.dtype)]).reshape(nc, _CHUNK) for x, fill in arrays_fills]
 
 
-def _stream_min(dx, dy, cb, sb, ox, oy, hx, hy, mask):
+def _stream_min(dx, dy, cb, sb, ox, oy, hx, hy, mask, more=None):
     """min over boxes of the slab distance (MAX_RANGE on a miss), streaming: a loop over chunks
     of _CHUNK boxes, each chunk one fused elementwise pass over the beams. (An all-pairs (N, B)
-    array and a reduce is several times slower on CPU: XLA materialises the array.)"""
-    nc, (cb, sb, ox, oy, hx, hy, mask) = _chunked(cb.shape[0], [
+    array and a reduce is several times slower on CPU: XLA materialises the array.)
+
+    With ``more`` (:func:`scan_ordered`), the loop runs while ``more(ranges, n)`` holds, n the
+    boxes scanned so far: (ranges, n)."""
+    nb = cb.shape[0]
+    nc, (cb, sb, ox, oy, hx, hy, mask) = _chunked(nb, [
         (cb, 1.0), (sb, 0.0), (ox, 0.0), (oy, 0.0), (hx, 0.0), (hy, 0.0), (mask, False)])
 
     def body(i, acc):
@@ -119,7 +124,13 @@ def _stream_min(dx, dy, cb, sb, ox, oy, hx, hy, mask):
                                          mask[i, j], MAX_RANGE))
         return acc
 
-    return jax.lax.fori_loop(0, nc, body, jnp.full(dx.shape, MAX_RANGE, jnp.float32))
+    acc = jnp.full(dx.shape, MAX_RANGE, jnp.float32)
+    if more is None:
+        return jax.lax.fori_loop(0, nc, body, acc)
+    done = lambda i: jnp.minimum(i * _CHUNK, nb)
+    i, acc = jax.lax.while_loop(lambda c: (c[0] < nc) & more(c[1], done(c[0])),
+                                lambda c: (c[0] + 1, body(c[0], c[1])), (jnp.int32(0), acc))
+    return acc, done(i)
 
 
 def _face_bits(n_boxes: int) -> int:
@@ -239,6 +250,27 @@ def scan_trig(center, half, cos_yaw, sin_yaw, mask, pose, angles):
                       sg(jnp.asarray(angles, jnp.float32)))
 
 
+def scan_ordered(center, half, cos_yaw, sin_yaw, mask, pose, angles, more):
+    """The scan of boxes given in an order of priority, as much of it as matters: (ranges (N,),
+    the boxes scanned ()).
+
+    The boxes (:func:`scan_trig`'s arrays) are scanned in their order, _CHUNK at a time, for as
+    long as ``more(ranges, n)`` holds, ``ranges`` the scan of the first ``n`` boxes (a bool ()
+    from (N,) and ()). A caller that knows which boxes cannot change what it reads stops there
+    (the closed loop: ``sim._scan_boxes``' boxes that meet the controller's regions come first,
+    then the nearest, and the loop stops once the next box lies beyond what the controller's
+    critical point can see). Every range is the minimum over the boxes scanned, so a range a
+    box left out cannot lower is exactly :func:`scan`'s. Under ``vmap`` the loop runs until
+    every scan in the batch is done, and each scan keeps its own ranges. No derivative (the
+    exact closed loop's scan: the inputs are held constant)."""
+    sg = jax.lax.stop_gradient
+    pose = sg(jnp.asarray(pose, jnp.float32))
+    dx, dy = _dirs(pose, sg(jnp.asarray(angles, jnp.float32)))
+    cb, sb, ox, oy = _frames_trig(sg(center), sg(cos_yaw), sg(sin_yaw), pose[:2])
+    half = sg(half)
+    return _stream_min(dx, dy, cb, sb, ox, oy, half[:, 0], half[:, 1], sg(mask), more=more)
+
+
 def scan_local(course, pose, angles, k: int):
     """The scan against only the ``k`` boxes nearest the robot: (ranges (N,), radius ()).
 
@@ -268,11 +300,27 @@ def scan_local(course, pose, angles, k: int):
 def add_noise(key, ranges, sigma, dropout):
     """Gaussian range noise of std ``sigma`` (m) on beams that returned (< MAX_RANGE), kept in
     [0, MAX_RANGE], and each beam independently dropped (NaN) with probability ``dropout``."""
+    return apply_noise(noise_draws(key, ranges.shape, ranges.dtype, sigma, dropout), ranges)
+
+
+class NoiseDraws(NamedTuple):
+    """One scan's noise, drawn before its ranges are known (:func:`noise_draws`)."""
+
+    offset: Any   # (N,) m, added to beams that returned
+    drop: Any     # (N,) bool, beams that read NaN
+
+
+def noise_draws(key, shape, dtype, sigma, dropout) -> NoiseDraws:
+    """:func:`add_noise`'s random draws (the same for the same key)."""
     k1, k2 = jax.random.split(key)
-    noisy = ranges + sigma * jax.random.normal(k1, ranges.shape, ranges.dtype)
-    noisy = jnp.where(ranges < MAX_RANGE, jnp.clip(noisy, 0.0, MAX_RANGE), ranges)
-    drop = jax.random.uniform(k2, ranges.shape) < dropout
-    return jnp.where(drop, jnp.nan, noisy)
+    return NoiseDraws(sigma * jax.random.normal(k1, shape, dtype), jax.random.uniform(k2, shape) < dropout)
+
+
+def apply_noise(draws: NoiseDraws, ranges):
+    """:func:`add_noise` with its draws given. Each beam's noisy range is a non-decreasing
+    function of its range (or NaN whatever its range)."""
+    noisy = jnp.where(ranges < MAX_RANGE, jnp.clip(ranges + draws.offset, 0.0, MAX_RANGE), ranges)
+    return jnp.where(draws.drop, jnp.nan, noisy)
 
 
 _scan_jit = jax.jit(scan)
