@@ -394,6 +394,12 @@ def _critical_reach(cfg: SimConfig, params, ranges):
     return jnp.minimum(least + pad + m, r_alarm)
 
 
+#: The scan of what matters (:func:`_scan_what_matters`) decides whether to go on from every
+#: 4th beam: a reach as safe, at most a chunk of boxes more, and 2 to 3 % off the loop at batch
+#: 1024 (one process, in turns, session 21).
+_REACH_STRIDE = 4
+
+
 def _scan_what_matters(cfg: SimConfig, params, boxes, near, n_strip, pose, angles, reads):
     """The exact controller's scan of the culled boxes (in :func:`_scan_boxes`' order: those
     meeting the strips, then the nearest), stopped where the rest cannot matter: after the
@@ -407,7 +413,8 @@ def _scan_what_matters(cfg: SimConfig, params, boxes, near, n_strip, pose, angle
     ``cfg.cull_boxes``. Returns (ranges (N,), the boxes scanned ())."""
     def more(ranges, n):
         nxt = near[jnp.minimum(n, near.shape[0] - 1)]
-        return (n < n_strip) | (nxt <= _critical_reach(cfg, params, reads(ranges)))
+        # every _REACH_STRIDE-th beam: their least range is at least all beams', so the reach too
+        return (n < n_strip) | (nxt <= _critical_reach(cfg, params, reads(ranges)[::_REACH_STRIDE]))
 
     return world_scan.scan_ordered(*boxes, pose, angles, more)
 
