@@ -14,9 +14,11 @@ float32 agrees with MuJoCo's float64 ``mj_ray`` to a few tens of micrometres at 
 grazing a face), typically under 1 micrometre. On 2 CPU cores a batch of 1024 scans of 360
 beams against 72 boxes takes ~10 ms (~100k scans/s).
 
-:func:`scan_local` is the closed loop's faster scan: only the k boxes nearest the robot, exact
-below a returned radius (what ``formats.md`` allows inside the loop: "a faster scan may skip
-what cannot change the controller's output").
+Inside the closed loop a faster scan may skip what cannot change the controller's output
+(``formats.md``): the loop picks the boxes that can (``pure_jax.sim._scan_boxes``) and, for
+the exact controller, scans them in order only as far as they matter (:func:`scan_ordered`).
+:func:`scan_local` is the simple form of the same idea: only the k boxes nearest the robot,
+exact below a returned radius.
 
 ``beam_angles(n)`` follows the laser-scan convention: angle_min = -pi, angle_increment =
 2 pi / n, so beam i points at -pi + 2 pi i / n (beam n/2 straight ahead); the n beams cover
