@@ -90,6 +90,8 @@ def closed_loop(backend: str, batch: int, seconds: float, n_beams: int = 360) ->
             "wall_s": best, "compile_s": max(first - best, 0.0), "flops_per_rider_second": flops,
             **({"flops_error": flops_error} if flops_error else {}),
             "cull_boxes": cfg.cull_boxes, "contact_boxes": cfg.contact_boxes, "devices": jax.local_device_count(),
+            # the flops count's scan (loop_flops_per_rider_second): an upper bound since session 21
+            "flops_scan": "every culled box, each period (the exact loop stops where the rest cannot matter: fewer)",
             "rider_plan_hz": cfg.control_hz / cfg.scan_every}
 
 
@@ -105,8 +107,10 @@ def loop_flops_per_rider_second(cfg, params, inputs) -> float:
     XLA's cost analysis counts a loop body once, whatever its trip count, so the compiled
     rollout's figure is far too low. Here each piece is compiled without loops: one control
     tick (vmapped) times the control rate, plus per scan period (scan rate): the rider's plan,
-    the box selection, the scan of one chunk of 8 boxes times the chunks scanned, and
-    prepare_scan (with the strip split, as the loop runs it).
+    the box selection, the scan of one chunk of 8 boxes times the chunks of all the culled
+    boxes, and prepare_scan (with the strip split, as the loop runs it). The exact loop scans
+    only as many chunks as its batch needs (``sim._scan_what_matters``), which depends on the
+    trials: this counts the most, so the limit it gives is below the loop's true one.
     """
     from pure_jax import papf, sim
     from pure_jax.rider import behaviour, profile as rider_profile
