@@ -15,8 +15,9 @@ the way (soft penetration, progress along the route).
 Culling (speed, no change of results): once per scan period the scan tests only the
 boxes that can change the controller's output (:func:`_scan_boxes`, ``cull_boxes``; the exact
 controller's loop scans them in order and stops where the rest cannot matter,
-:func:`_scan_what_matters`) and the contacts and collision accounting only the boxes within reach of the robot during the
-period (:func:`_contact_boxes`, ``contact_boxes``); the rider perceives the whole course.
+:func:`_scan_what_matters`) and the contacts and collision accounting only the boxes within
+reach of the robot during the period (:func:`_contact_boxes`, ``contact_boxes``); the rider
+perceives the whole course.
 ``cull_boxes=0, contact_boxes=0`` gives the full loop (tests/test_cull.py compares them). A period
 in which more boxes meet the controller's regions (or lie within reach) than the cull keeps may
 differ from the full loop: such periods are counted per trial (``cull_misses``) and reported by

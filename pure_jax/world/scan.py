@@ -257,8 +257,8 @@ def scan_ordered(center, half, cos_yaw, sin_yaw, mask, pose, angles, more):
     the boxes scanned ()).
 
     The boxes (:func:`scan_trig`'s arrays) are scanned in their order, _CHUNK at a time, for as
-    long as ``more(ranges, n)`` holds, ``ranges`` the scan of the first ``n`` boxes (a bool ()
-    from (N,) and ()). A caller that knows which boxes cannot change what it reads stops there
+    long as ``more(ranges, n)`` (a bool ()) holds, ``ranges`` (N,) the scan of the first ``n``
+    boxes. A caller that knows which boxes cannot change what it reads stops there
     (the closed loop: ``sim._scan_boxes``' boxes that meet the controller's regions come first,
     then the nearest, and the loop stops once the next box lies beyond what the controller's
     critical point can see). Every range is the minimum over the boxes scanned, so a range a
