@@ -109,15 +109,11 @@ def _chunked(nb, arrays_fills):
     return nc, [jnp.concatenate([x, jnp.full((pad,), fill, x.dtype)]).reshape(nc, _CHUNK) for x, fill in arrays_fills]
 
 
-def _stream_min(dx, dy, cb, sb, ox, oy, hx, hy, mask, more=None):
-    """min over boxes of the slab distance (MAX_RANGE on a miss), streaming: a loop over chunks
-    of _CHUNK boxes, each chunk one fused elementwise pass over the beams. (An all-pairs (N, B)
-    array and a reduce is several times slower on CPU: XLA materialises the array.)
-
-    With ``more`` (:func:`scan_ordered`), the loop runs while ``more(ranges, n)`` holds, n the
-    boxes scanned so far: (ranges, n)."""
-    nb = cb.shape[0]
-    nc, (cb, sb, ox, oy, hx, hy, mask) = _chunked(nb, [
+def _chunk_passes(dx, dy, cb, sb, ox, oy, hx, hy, mask):
+    """The boxes padded to whole chunks of _CHUNK: (the number of chunks, ``body(i, ranges)``,
+    the running minimum of the slab distance over chunk i, one fused elementwise pass over the
+    beams)."""
+    nc, (cb, sb, ox, oy, hx, hy, mask) = _chunked(cb.shape[0], [
         (cb, 1.0), (sb, 0.0), (ox, 0.0), (oy, 0.0), (hx, 0.0), (hy, 0.0), (mask, False)])
 
     def body(i, acc):
@@ -126,13 +122,15 @@ def _stream_min(dx, dy, cb, sb, ox, oy, hx, hy, mask, more=None):
                                          mask[i, j], MAX_RANGE))
         return acc
 
-    acc = jnp.full(dx.shape, MAX_RANGE, jnp.float32)
-    if more is None:
-        return jax.lax.fori_loop(0, nc, body, acc)
-    done = lambda i: jnp.minimum(i * _CHUNK, nb)
-    i, acc = jax.lax.while_loop(lambda c: (c[0] < nc) & more(c[1], done(c[0])),
-                                lambda c: (c[0] + 1, body(c[0], c[1])), (jnp.int32(0), acc))
-    return acc, done(i)
+    return nc, body
+
+
+def _stream_min(dx, dy, cb, sb, ox, oy, hx, hy, mask):
+    """min over boxes of the slab distance (MAX_RANGE on a miss), streaming: a loop over chunks
+    of _CHUNK boxes (:func:`_chunk_passes`). (An all-pairs (N, B) array and a reduce is several
+    times slower on CPU: XLA materialises the array.)"""
+    nc, body = _chunk_passes(dx, dy, cb, sb, ox, oy, hx, hy, mask)
+    return jax.lax.fori_loop(0, nc, body, jnp.full(dx.shape, MAX_RANGE, jnp.float32))
 
 
 def _face_bits(n_boxes: int) -> int:
@@ -270,7 +268,13 @@ def scan_ordered(center, half, cos_yaw, sin_yaw, mask, pose, angles, more):
     dx, dy = _dirs(pose, sg(jnp.asarray(angles, jnp.float32)))
     cb, sb, ox, oy = _frames_trig(sg(center), sg(cos_yaw), sg(sin_yaw), pose[:2])
     half = sg(half)
-    return _stream_min(dx, dy, cb, sb, ox, oy, half[:, 0], half[:, 1], sg(mask), more=more)
+    nb = cb.shape[0]
+    nc, body = _chunk_passes(dx, dy, cb, sb, ox, oy, half[:, 0], half[:, 1], sg(mask))
+    done = lambda i: jnp.minimum(i * _CHUNK, nb)
+    i, ranges = jax.lax.while_loop(lambda c: (c[0] < nc) & more(c[1], done(c[0])),
+                                   lambda c: (c[0] + 1, body(c[0], c[1])),
+                                   (jnp.int32(0), jnp.full(dx.shape, MAX_RANGE, jnp.float32)))
+    return ranges, done(i)
 
 
 def scan_local(course, pose, angles, k: int):
