@@ -37,12 +37,12 @@ import jax.numpy as jnp
 from pure_jax.dynamics.robot import PlaneParams
 
 
-def _points(p: PlaneParams, q):
-    phi, th, al = q[0], q[1], q[2]
-    x0 = p.r * phi
-    body = jnp.stack([x0 + p.l_body * jnp.sin(th), p.l_body * jnp.cos(th)])
-    torso = jnp.stack([x0 + p.h_seat * jnp.sin(th) + p.d_torso * jnp.sin(th + al),
-                       p.h_seat * jnp.cos(th) + p.d_torso * jnp.cos(th + al)])
+def _points(p: PlaneParams, q, trig_q=None):
+    """The ball's x, the body's and the torso's COM (x, z) (``trig_q``: :func:`trig` of q)."""
+    (ct, cta, _), (st, sta, _) = trig(q) if trig_q is None else trig_q
+    x0 = p.r * q[0]
+    body = jnp.stack([x0 + p.l_body * st, p.l_body * ct])
+    torso = jnp.stack([x0 + p.h_seat * st + p.d_torso * sta, p.h_seat * ct + p.d_torso * cta])
     return x0, body, torso
 
 
@@ -111,9 +111,8 @@ def _solve_sym3_jvp(primals, tangents):
 
 def horizontal_points(p: PlaneParams, q, trig_q=None):
     """Horizontal positions of the body COM and the torso COM (2,) (``trig_q``: :func:`trig` of q)."""
-    _, (st, sta, _) = trig(q) if trig_q is None else trig_q
-    x0 = p.r * q[0]
-    return jnp.stack([x0 + p.l_body * st, x0 + p.h_seat * st + p.d_torso * sta])
+    _, body, torso = _points(p, q, trig_q)
+    return jnp.stack([body[0], torso[0]])
 
 
 def accelerations_autodiff(p: PlaneParams, q, qd, tau, tau_rider, force, q_extra=0.0):
