@@ -1,4 +1,10 @@
-"""bench.run's timing in turns: the order of calls, and the round-by-round ratio."""
+"""bench.run's timing in turns: the order of calls, and the round-by-round ratio; bench.sharding's
+one-core hold."""
+import os
+
+import pytest
+
+from bench import sharding
 from bench.run import Timed, _paired_ratio_median, _time_in_turns
 
 
@@ -17,3 +23,28 @@ def test_paired_median_takes_each_rounds_ratio():
     den = Timed(output=None, samples=[1.0, 0.75, 1.0])
     assert abs(_paired_ratio_median(num, den) - 3.0) < 1e-12    # round ratios 2, 4, 3
     assert abs(num.best / den.best - 8.0 / 3.0) < 1e-12
+
+
+@pytest.mark.skipif(not sharding.can_pin(), reason="needs Linux thread affinity and two CPUs")
+def test_one_core_holds_every_thread_to_one_cpu_and_gives_theirs_back():
+    import threading
+    started, stop = threading.Event(), threading.Event()
+    worker = threading.Thread(target=lambda: (started.set(), stop.wait()))
+    worker.start()
+    started.wait()
+    try:
+        tids = [int(t) for t in os.listdir("/proc/self/task")]
+        before = {t: os.sched_getaffinity(t) for t in tids}
+        cpu = max(os.sched_getaffinity(0))
+        with sharding.one_core(cpu):
+            assert {t: os.sched_getaffinity(t) for t in tids} == {t: {cpu} for t in tids}
+            # a thread started inside inherits the one CPU
+            seen = []
+            inner = threading.Thread(target=lambda: seen.append(os.sched_getaffinity(0)))
+            inner.start()
+            inner.join()
+            assert seen == [{cpu}]
+        assert {t: os.sched_getaffinity(t) for t in tids} == before
+    finally:
+        stop.set()
+        worker.join()
