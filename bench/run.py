@@ -79,10 +79,12 @@ def loop_program(backend: str, batch: int, seconds: float, n_beams: int = 360):
 
 def closed_loop(backend: str, batch: int, seconds: float, n_beams: int = 360) -> dict:
     cfg, params, fn, inputs = loop_program(backend, batch, seconds, n_beams)
-    first, best, _ = _time(fn, *inputs)
+    first, best, out = _time(fn, *inputs)
+    # the boxes each trial's scan tested per period, as the loop counted them
+    scan_boxes = float(np.mean(np.asarray(out.scan_boxes)))
     flops, flops_error = None, None
     try:
-        flops = loop_flops_per_rider_second(cfg, params, inputs)
+        flops = loop_flops_per_rider_second(cfg, params, inputs, scan_boxes)
     except Exception as e:  # noqa: BLE001 - cost analysis is best effort, but say why it failed
         flops_error = f"{type(e).__name__}: {e}"
     return {"rider_seconds_per_s": batch * seconds / best, "batch": batch, "beams": n_beams,
@@ -90,9 +92,7 @@ def closed_loop(backend: str, batch: int, seconds: float, n_beams: int = 360) ->
             "wall_s": best, "compile_s": max(first - best, 0.0), "flops_per_rider_second": flops,
             **({"flops_error": flops_error} if flops_error else {}),
             "cull_boxes": cfg.cull_boxes, "contact_boxes": cfg.contact_boxes, "devices": jax.local_device_count(),
-            # the flops count's scan (loop_flops_per_rider_second): an upper bound since session 21
-            "flops_scan": "every culled box, each period (the exact loop stops where the rest cannot matter: fewer)",
-            "rider_plan_hz": cfg.control_hz / cfg.scan_every}
+            "scan_boxes_per_period": scan_boxes, "rider_plan_hz": cfg.control_hz / cfg.scan_every}
 
 
 def _flops(fn, *args) -> float:
@@ -101,16 +101,19 @@ def _flops(fn, *args) -> float:
     return float(cost.get("flops", 0.0))
 
 
-def loop_flops_per_rider_second(cfg, params, inputs) -> float:
+def loop_flops_per_rider_second(cfg, params, inputs, scan_boxes: float | None = None) -> float:
     """XLA's flop count of the loop per simulated rider-second, counted piece by piece.
 
     XLA's cost analysis counts a loop body once, whatever its trip count, so the compiled
     rollout's figure is far too low. Here each piece is compiled without loops: one control
     tick (vmapped) times the control rate, plus per scan period (scan rate): the rider's plan,
-    the box selection, the scan of one chunk of 8 boxes times the chunks of all the culled
-    boxes, and prepare_scan (with the strip split, as the loop runs it). The exact loop scans
-    only as many chunks as its batch needs (``sim._scan_what_matters``), which depends on the
-    trials: this counts the most, so the limit it gives is below the loop's true one.
+    the box selection, the scan of one chunk of 8 boxes times the chunks scanned, and
+    prepare_scan (with the strip split, as the loop runs it). The exact loop scans only as many
+    chunks as a trial needs (``sim._scan_what_matters``), which depends on the trials:
+    ``scan_boxes`` is their mean per trial and period (``TrialResult.scan_boxes``, counted by
+    the loop), by default every culled box (the most). Under ``vmap`` the chunk loop runs until
+    the batch's last scan is done, so the loop executes more than this counts: the work a trial
+    needs, not the work its batch does.
     """
     from pure_jax import papf, sim
     from pure_jax.rider import behaviour, profile as rider_profile
@@ -161,7 +164,8 @@ def loop_flops_per_rider_second(cfg, params, inputs) -> float:
         f_sel += _flops(jax.vmap(lambda g, c, p: sim._scan_boxes(cfg, params, g, c, p, 0.5)), geo, course, pose)
     if kc < nb:
         f_sel += _flops(jax.vmap(lambda g, c, p: sim._contact_boxes(cfg, g, c, p, 0.5)), geo, course, pose[:, :2])
-    per_scan = f_sel + f_chunk * -(-ks // 8) + f_prep
+    chunks = -(-ks // 8) if scan_boxes is None else scan_boxes / 8
+    per_scan = f_sel + f_chunk * chunks + f_prep
     scan_hz = cfg.control_hz / cfg.scan_every
     return (f_tick * cfg.control_hz + per_scan * scan_hz) / n
 

@@ -123,6 +123,7 @@ class LoopState(NamedTuple):
     acc: Accumulators
     key: Any
     cull_misses: Any         # scan periods whose culled scan or contacts may differ from the whole course's
+    scan_boxes: Any          # boxes the scan tested, summed over the periods run
 
 
 class TrialResult(NamedTuple):
@@ -149,6 +150,7 @@ class TrialResult(NamedTuple):
     lag: Any                 # s: integral of the route fraction still to go (smooth stand-in for Tc)
     sim_time: Any            # s simulated
     cull_misses: Any         # periods with more boxes in the controller's regions (or in reach) than the cull keeps
+    scan_boxes: Any          # boxes the scan tested per period, mean over the periods run (the exact loop stops early)
 
 
 def route_length(course) -> jax.Array:
@@ -207,7 +209,8 @@ def init_loop(cfg: SimConfig, params: ControllerParams, profile, course, key) ->
         phys=phys, force=force.astype(dtype), ctrl=papf.init_state(), rider=behaviour.init_rider(profile, course),
         coll=collisions.init_collisions(course), ranges=jnp.full((cfg.n_beams,), world_scan.MAX_RANGE, dtype),
         prev_cmd=jnp.zeros(3, dtype), prev_lean_rate_sign=zeros, t=zeros, finished=jnp.bool_(False),
-        finish_time=f32(jnp.inf), done=jnp.bool_(False), progress=zeros, acc=acc, key=key, cull_misses=zeros)
+        finish_time=f32(jnp.inf), done=jnp.bool_(False), progress=zeros, acc=acc, key=key, cull_misses=zeros,
+        scan_boxes=zeros)
 
 
 #: Box culling (closed loop only): margins of the regions that decide which boxes a scan
@@ -530,7 +533,7 @@ def _control_tick(cfg: SimConfig, params, mode, temperature, profile, course, g,
     )
     progress = jnp.maximum(s.progress, _route_progress(g, new_obs.pos))
     new = LoopState(phys, force, ctrl, rider_state, coll, s.ranges, out.vel_cmd, sign, t, finished, finish_time,
-                    done, progress, acc, s.key, s.cull_misses)
+                    done, progress, acc, s.key, s.cull_misses, s.scan_boxes)
     # Each part keeps the dtype it started with (modules may fix float32 for their state).
     new = jax.tree_util.tree_map(lambda n, o: n.astype(o.dtype), new, s)
     # A trial that is over stays as it ended: nothing after the end counts.
@@ -568,9 +571,10 @@ def _scan_period(cfg: SimConfig, params, mode, temperature, profile, course, tes
         idx, strip, near = _scan_boxes(cfg, params, g, course, pose3, speed)
         scan_boxes = tuple(x[idx] for x in scan_boxes)
     if culled and _is_number(temperature) and temperature <= 0:
-        ranges, _ = _scan_what_matters(cfg, params, scan_boxes, near[idx], jnp.sum(strip), pose3, angles, reads)
+        ranges, n_scanned = _scan_what_matters(cfg, params, scan_boxes, near[idx], jnp.sum(strip), pose3, angles, reads)
     else:
         ranges = world_scan.scan_trig(*scan_boxes, pose3, angles)
+        n_scanned = scan_boxes[0].shape[0]
     ranges = reads(ranges)
     if culled:   # from the ranges the controller reads: dropped beams (NaN) never hold its critical point
         exact = _cull_exact(cfg, params, strip, near, jax.lax.stop_gradient(ranges))
@@ -602,7 +606,8 @@ def _scan_period(cfg: SimConfig, params, mode, temperature, profile, course, tes
                                           unroll=_UNROLL_TICKS)
     if culled or contacts_culled:   # both culls assume the period's speed bound
         exact = exact & (top_speed <= speed + SPEED_MARGIN)
-    s = s._replace(cull_misses=s.cull_misses + (~was_done & ~exact).astype(s.cull_misses.dtype))
+    s = s._replace(cull_misses=s.cull_misses + (~was_done & ~exact).astype(s.cull_misses.dtype),
+                   scan_boxes=s.scan_boxes + jnp.where(was_done, 0, n_scanned).astype(s.scan_boxes.dtype))
     if sub is not None:
         # the boxes out of reach, over the period's active ticks at once (no contact can start
         # on them: the clock of an episode that ended runs on; the period's contact boxes
@@ -631,7 +636,9 @@ def _result(cfg: SimConfig, course, s: LoopState) -> TrialResult:
         lean_effort=s.acc.lean_effort / n, lean_reversals_per_s=s.acc.lean_reversals / jnp.maximum(s.t, cfg.dt),
         alarm_fraction=s.acc.alarm_ticks / n, soft_penetration=s.acc.soft_penetration, progress=s.progress,
         route_length=route_length(course), min_clearance=s.acc.min_clearance, peak_speed=s.acc.peak_speed,
-        lag=s.acc.lag, sim_time=s.t, cull_misses=s.cull_misses)
+        lag=s.acc.lag, sim_time=s.t, cull_misses=s.cull_misses,
+        # every period run holds at least one active tick, and all but the last scan_every
+        scan_boxes=s.scan_boxes / jnp.maximum(jnp.ceil(s.acc.active_ticks / cfg.scan_every), 1.0))
 
 
 class Trajectory(NamedTuple):
