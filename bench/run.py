@@ -81,10 +81,10 @@ def closed_loop(backend: str, batch: int, seconds: float, n_beams: int = 360) ->
     cfg, params, fn, inputs = loop_program(backend, batch, seconds, n_beams)
     first, best, out = _time(fn, *inputs)
     # the boxes each trial's scan tested per period, as the loop counted them
-    scan_boxes = float(np.mean(np.asarray(out.scan_boxes)))
+    boxes_scanned = float(np.mean(np.asarray(out.boxes_scanned)))
     flops, flops_error = None, None
     try:
-        flops = loop_flops_per_rider_second(cfg, params, inputs, scan_boxes)
+        flops = loop_flops_per_rider_second(cfg, params, inputs, boxes_scanned)
     except Exception as e:  # noqa: BLE001 - cost analysis is best effort, but say why it failed
         flops_error = f"{type(e).__name__}: {e}"
     return {"rider_seconds_per_s": batch * seconds / best, "batch": batch, "beams": n_beams,
@@ -92,7 +92,7 @@ def closed_loop(backend: str, batch: int, seconds: float, n_beams: int = 360) ->
             "wall_s": best, "compile_s": max(first - best, 0.0), "flops_per_rider_second": flops,
             **({"flops_error": flops_error} if flops_error else {}),
             "cull_boxes": cfg.cull_boxes, "contact_boxes": cfg.contact_boxes, "devices": jax.local_device_count(),
-            "scan_boxes_per_period": scan_boxes, "rider_plan_hz": cfg.control_hz / cfg.scan_every}
+            "scan_boxes_per_period": boxes_scanned, "rider_plan_hz": cfg.control_hz / cfg.scan_every}
 
 
 def _flops(fn, *args) -> float:
@@ -101,7 +101,7 @@ def _flops(fn, *args) -> float:
     return float(cost.get("flops", 0.0))
 
 
-def loop_flops_per_rider_second(cfg, params, inputs, scan_boxes: float | None = None) -> float:
+def loop_flops_per_rider_second(cfg, params, inputs, boxes_scanned: float | None = None) -> float:
     """XLA's flop count of the loop per simulated rider-second, counted piece by piece.
 
     XLA's cost analysis counts a loop body once, whatever its trip count, so the compiled
@@ -110,7 +110,7 @@ def loop_flops_per_rider_second(cfg, params, inputs, scan_boxes: float | None = 
     the box selection, the scan of one chunk of 8 boxes times the chunks scanned, and
     prepare_scan (with the strip split, as the loop runs it). The exact loop scans only as many
     chunks as a trial needs (``sim._scan_what_matters``), which depends on the trials:
-    ``scan_boxes`` is their mean per trial and period (``TrialResult.scan_boxes``, counted by
+    ``boxes_scanned`` is their mean per trial and period (``TrialResult.boxes_scanned``, counted by
     the loop), by default every culled box (the most). Under ``vmap`` the chunk loop runs until
     the batch's last scan is done, so the loop executes more than this counts: the work a trial
     needs, not the work its batch does.
@@ -164,7 +164,7 @@ def loop_flops_per_rider_second(cfg, params, inputs, scan_boxes: float | None = 
         f_sel += _flops(jax.vmap(lambda g, c, p: sim._scan_boxes(cfg, params, g, c, p, 0.5)), geo, course, pose)
     if kc < nb:
         f_sel += _flops(jax.vmap(lambda g, c, p: sim._contact_boxes(cfg, g, c, p, 0.5)), geo, course, pose[:, :2])
-    chunks = -(-ks // 8) if scan_boxes is None else scan_boxes / 8
+    chunks = -(-ks // 8) if boxes_scanned is None else boxes_scanned / 8
     per_scan = f_sel + f_chunk * chunks + f_prep
     scan_hz = cfg.control_hz / cfg.scan_every
     return (f_tick * cfg.control_hz + per_scan * scan_hz) / n

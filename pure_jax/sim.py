@@ -123,7 +123,7 @@ class LoopState(NamedTuple):
     acc: Accumulators
     key: Any
     cull_misses: Any         # scan periods whose culled scan or contacts may differ from the whole course's
-    scan_boxes: Any          # boxes the scan tested, summed over the periods run
+    boxes_scanned: Any       # boxes the scan tested, summed over the periods run
 
 
 class TrialResult(NamedTuple):
@@ -150,7 +150,7 @@ class TrialResult(NamedTuple):
     lag: Any                 # s: integral of the route fraction still to go (smooth stand-in for Tc)
     sim_time: Any            # s simulated
     cull_misses: Any         # periods with more boxes in the controller's regions (or in reach) than the cull keeps
-    scan_boxes: Any          # boxes the scan tested per period, mean over the periods run (the exact loop stops early)
+    boxes_scanned: Any       # boxes the scan tested per period, mean over the periods run (the exact loop stops early)
 
 
 def route_length(course) -> jax.Array:
@@ -210,7 +210,7 @@ def init_loop(cfg: SimConfig, params: ControllerParams, profile, course, key) ->
         coll=collisions.init_collisions(course), ranges=jnp.full((cfg.n_beams,), world_scan.MAX_RANGE, dtype),
         prev_cmd=jnp.zeros(3, dtype), prev_lean_rate_sign=zeros, t=zeros, finished=jnp.bool_(False),
         finish_time=f32(jnp.inf), done=jnp.bool_(False), progress=zeros, acc=acc, key=key, cull_misses=zeros,
-        scan_boxes=zeros)
+        boxes_scanned=zeros)
 
 
 #: Box culling (closed loop only): margins of the regions that decide which boxes a scan
@@ -533,7 +533,7 @@ def _control_tick(cfg: SimConfig, params, mode, temperature, profile, course, g,
     )
     progress = jnp.maximum(s.progress, _route_progress(g, new_obs.pos))
     new = LoopState(phys, force, ctrl, rider_state, coll, s.ranges, out.vel_cmd, sign, t, finished, finish_time,
-                    done, progress, acc, s.key, s.cull_misses, s.scan_boxes)
+                    done, progress, acc, s.key, s.cull_misses, s.boxes_scanned)
     # Each part keeps the dtype it started with (modules may fix float32 for their state).
     new = jax.tree_util.tree_map(lambda n, o: n.astype(o.dtype), new, s)
     # A trial that is over stays as it ended: nothing after the end counts.
@@ -607,7 +607,7 @@ def _scan_period(cfg: SimConfig, params, mode, temperature, profile, course, tes
     if culled or contacts_culled:   # both culls assume the period's speed bound
         exact = exact & (top_speed <= speed + SPEED_MARGIN)
     s = s._replace(cull_misses=s.cull_misses + (~was_done & ~exact).astype(s.cull_misses.dtype),
-                   scan_boxes=s.scan_boxes + jnp.where(was_done, 0, n_scanned).astype(s.scan_boxes.dtype))
+                   boxes_scanned=s.boxes_scanned + jnp.where(was_done, 0, n_scanned).astype(s.boxes_scanned.dtype))
     if sub is not None:
         # the boxes out of reach, over the period's active ticks at once (no contact can start
         # on them: the clock of an episode that ended runs on; the period's contact boxes
@@ -638,7 +638,7 @@ def _result(cfg: SimConfig, course, s: LoopState) -> TrialResult:
         route_length=route_length(course), min_clearance=s.acc.min_clearance, peak_speed=s.acc.peak_speed,
         lag=s.acc.lag, sim_time=s.t, cull_misses=s.cull_misses,
         # every period run holds at least one active tick, and all but the last scan_every
-        scan_boxes=s.scan_boxes / jnp.maximum(jnp.ceil(s.acc.active_ticks / cfg.scan_every), 1.0))
+        boxes_scanned=s.boxes_scanned / jnp.maximum(jnp.ceil(s.acc.active_ticks / cfg.scan_every), 1.0))
 
 
 class Trajectory(NamedTuple):

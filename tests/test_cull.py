@@ -104,13 +104,13 @@ def test_culled_loop_matches_the_full_loop():
     assert np.all(res["cull_misses"] == 0) and np.all(ref["cull_misses"] == 0)   # exact on every period
     assert np.min(ref["min_clearance"]) < 0.3  # the trials pass close to boxes
     for k, v in ref.items():
-        if k != "scan_boxes":
+        if k != "boxes_scanned":
             np.testing.assert_allclose(res[k], v, rtol=1e-4, atol=1e-5, err_msg=k)
     # the boxes scanned per period: every box of the course without the cull; with it, whole
     # chunks of 8 of the 40 culled, the ordered scan stopping early
-    np.testing.assert_array_equal(ref["scan_boxes"], courses.box_mask.shape[-1])
-    assert np.all(res["scan_boxes"] >= 8) and np.all(res["scan_boxes"] <= shared_runs.LOOP.cull_boxes)
-    assert np.mean(res["scan_boxes"]) < 0.75 * shared_runs.LOOP.cull_boxes
+    np.testing.assert_array_equal(ref["boxes_scanned"], courses.box_mask.shape[-1])
+    assert np.all(res["boxes_scanned"] >= 8) and np.all(res["boxes_scanned"] <= shared_runs.LOOP.cull_boxes)
+    assert np.mean(res["boxes_scanned"]) < 0.75 * shared_runs.LOOP.cull_boxes
 
 
 def test_cull_misses_are_counted_and_reported(capsys):
