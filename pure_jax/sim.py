@@ -91,6 +91,18 @@ def get_backend(name: str):
     raise ValueError(f"unknown backend {name!r}")
 
 
+@functools.lru_cache(maxsize=None)
+def _exact_loop_backend(name: str):
+    """The exact closed loop's backend (a temperature of 0 known when tracing): the reduced
+    model's derivative as per-rider scalars (``reduced_backend(form="scalars")``, the same
+    equations: the loop ran 0.88x the time); the smooth loops and their gradients keep the
+    stacked form, whose forward-mode tangents ran faster (session 23, docs/throughput_log.md)."""
+    if name == "reduced":
+        from pure_jax import dynamics
+        return dynamics.reduced_backend(form="scalars")
+    return get_backend(name)
+
+
 class Accumulators(NamedTuple):
     """Running sums for the per-trial metrics (all scalars)."""
 
@@ -479,7 +491,7 @@ def _control_tick(cfg: SimConfig, params, mode, temperature, profile, course, g,
     s, sub, top_speed = carry
     # sub: the collision state of the period's contact boxes (None: every box); plan: the
     # rider's plan of the period; draw: (2,) normal numbers for this tick's torso noise
-    backend = get_backend(cfg.backend)
+    backend = _exact_loop_backend(cfg.backend) if _is_number(temperature) and temperature <= 0 else get_backend(cfg.backend)
     dt = cfg.dt
     obs = backend.observe(s.phys)
     rider_state, action = behaviour.tick(profile, s.rider, plan, obs, draw, dt)

@@ -164,6 +164,49 @@ def test_closed_form_equals_lagrangian_autodiff():
             np.testing.assert_allclose(plane.horizontal_jacobian(p, q), jac, rtol=1e-5, atol=1e-6)
 
 
+@pytest.mark.parametrize("form", ["stacked", "scalars"])
+def test_reduced_derivative_equals_lagrangian_autodiff_with_the_turning_frame(form):
+    """reduced._deriv and reduced._deriv_scalars (the same equations as per-rider scalars) against a reference assembled from
+    autodiff: each plane's Lagrangian accelerations (plane.accelerations_autodiff), the COMs'
+    horizontal Jacobians by jacfwd of plane.horizontal_points, and the turning frame's Euler,
+    Coriolis and centrifugal forces through them, as the module docstring states them."""
+    from pure_jax.dynamics import reduced
+    body = rb.make_rider(71.0, 1.68)
+    rp, pps = reduced._planes(body)
+    iz = rb.yaw_inertia(rp)
+    for k in range(3):
+        ks = jax.random.split(jax.random.PRNGKey(100 + k), 6)
+        q = jax.random.uniform(ks[0], (2, 3), minval=-0.5, maxval=0.5)
+        qd = jax.random.uniform(ks[1], (2, 3), minval=-2.0, maxval=2.0)
+        tau = jax.random.uniform(ks[2], (3,), minval=-20.0, maxval=20.0)
+        tau_r = jax.random.uniform(ks[3], (2,), minval=-10.0, maxval=10.0)
+        force = jax.random.uniform(ks[4], (2,), minval=-30.0, maxval=30.0)
+        yaw, yaw_rate = 0.7, float(jax.random.uniform(ks[5], (), minval=-1.0, maxval=1.0))
+        y = (q, qd, jnp.float32(yaw), jnp.float32(yaw_rate), jnp.zeros(2))
+        got = reduced.FORMS[form](pps, iz, y, tau, tau_r, force)
+
+        yaw_acc = tau[2] / iz
+        planes = [jax.tree_util.tree_map(lambda x, i=i: x[i], pps) for i in (0, 1)]
+        pts = [lambda qq, p=p: plane.horizontal_points(p, qq) - p.r * qq[0] for p in planes]
+        rho = [pts[i](q[i]) for i in (0, 1)]
+        jac = [jax.jacfwd(lambda qq, p=planes[i]: plane.horizontal_points(p, qq))(q[i]) for i in (0, 1)]
+        rho_d = [jax.jvp(pts[i], (q[i],), (qd[i],))[1] for i in (0, 1)]
+        m = [jnp.stack([planes[i].m_body, planes[i].m_torso]) for i in (0, 1)]
+        fx = m[0] * (yaw_acc * rho[1] + 2 * yaw_rate * rho_d[1] + yaw_rate ** 2 * rho[0])
+        fy = m[1] * (-yaw_acc * rho[0] - 2 * yaw_rate * rho_d[0] + yaw_rate ** 2 * rho[1])
+        tilt_tau = (tau[0] + tau[2] * jnp.sin(q[1, 1]), tau[1] - tau[2] * jnp.sin(q[0, 1]))
+        want = [plane.accelerations_autodiff(planes[i], q[i], qd[i], tilt_tau[i], tau_r[i], force[i],
+                                             (fx, fy)[i] @ jac[i]) for i in (0, 1)]
+        want[0] = want[0].at[0].add(yaw_rate * qd[1, 0])
+        want[1] = want[1].at[0].add(-yaw_rate * qd[0, 0])
+        np.testing.assert_allclose(got[1], jnp.stack(want), rtol=2e-4, atol=2e-4)
+        np.testing.assert_array_equal(got[0], qd)
+        np.testing.assert_allclose(got[3], yaw_acc, rtol=1e-6)
+        c, s = np.cos(yaw), np.sin(yaw)
+        v = planes[0].r * np.asarray(qd[:, 0])
+        np.testing.assert_allclose(got[4], [c * v[0] - s * v[1], s * v[0] + c * v[1]], rtol=1e-5, atol=1e-6)
+
+
 def test_both_planes_trig_is_each_planes_trig():
     """reduced._planes_trig (both planes' cos and sin as one padded array) against plane.trig of
     each plane, and against numpy: plane by plane, angle by angle (theta, theta + alpha, alpha)."""

@@ -109,6 +109,37 @@ def _solve_sym3_jvp(primals, tangents):
     return x, adj @ (db - dm_x) / det
 
 
+def _sym3_apply(c, b0, b1, b2):
+    """The symmetric 3x3 of distinct entries c = (c00, c01, c02, c11, c12, c22) times (b0, b1, b2)."""
+    c00, c01, c02, c11, c12, c22 = c
+    return (c00 * b0 + c01 * b1 + c02 * b2, c01 * b0 + c11 * b1 + c12 * b2, c02 * b0 + c12 * b1 + c22 * b2)
+
+
+def _cofactors_sym3(m00, m01, m02, m11, m12, m22):
+    """:func:`_adjugate_sym3` as its six distinct entries (a tuple of scalars) and the determinant."""
+    c00, c01, c02 = m11 * m22 - m12 * m12, m12 * m02 - m01 * m22, m01 * m12 - m11 * m02
+    c11, c12, c22 = m00 * m22 - m02 * m02, m01 * m02 - m00 * m12, m00 * m11 - m01 * m01
+    return (c00, c01, c02, c11, c12, c22), m00 * c00 + m01 * c01 + m02 * c02
+
+
+@jax.custom_jvp
+def _solve_sym3_scalars(m00, m01, m02, m11, m12, m22, b0, b1, b2):
+    """:func:`_solve_sym3` with every entry of M, b and x a scalar: (x0, x1, x2)."""
+    adj, det = _cofactors_sym3(m00, m01, m02, m11, m12, m22)
+    return tuple(v / det for v in _sym3_apply(adj, b0, b1, b2))
+
+
+@_solve_sym3_scalars.defjvp
+def _solve_sym3_scalars_jvp(primals, tangents):
+    """dx = M^-1 (db - dM x), as :func:`_solve_sym3_jvp`."""
+    m, b = primals[:6], primals[6:]
+    d00, d01, d02, d11, d12, d22, db0, db1, db2 = tangents
+    adj, det = _cofactors_sym3(*m)
+    x = tuple(v / det for v in _sym3_apply(adj, *b))
+    dm_x = _sym3_apply((d00, d01, d02, d11, d12, d22), *x)
+    return x, tuple(v / det for v in _sym3_apply(adj, db0 - dm_x[0], db1 - dm_x[1], db2 - dm_x[2]))
+
+
 def horizontal_points(p: PlaneParams, q, trig_q=None):
     """Horizontal positions of the body COM and the torso COM (2,) (``trig_q``: :func:`trig` of q)."""
     _, body, torso = _points(p, q, trig_q)
@@ -176,6 +207,45 @@ def accelerations(p: PlaneParams, q, qd, tau, tau_rider, force, q_extra=0.0, tri
     dv = p.g * jnp.stack([jnp.zeros_like(st), -(big_a * st + c * sta), -c * sta])
     rhs = generalized_forces(p, q, qd, tau, tau_rider, force, trig_q) + q_extra - coriolis - dv
     return _solve_sym3(m00, m01, m02, m11, m12, m22, rhs)
+
+
+def accelerations_scalars(p: PlaneParams, q, qd, tau, tau_rider, force, q_extra, trig_q):
+    """:func:`accelerations` with every quantity a scalar: the exact closed loop's form of the
+    reduced model (:func:`pure_jax.dynamics.reduced._deriv_scalars`). ``q``, ``qd``, ``q_extra``:
+    3-tuples; ``trig_q``: ((cos th, cos(th + al), cos al), (sin th, sin(th + al), sin al)).
+    Returns (phi_dd, theta_dd, alpha_dd), by the same equations as :func:`accelerations`.
+
+    Under ``vmap`` every operation is then one elementwise op over the batch, which XLA:CPU
+    runs as whole-vector loops, where the stacked form's kernels index their small minor axes
+    element by element: the exact loop ran 0.88x the time with it (session 23,
+    docs/throughput_log.md). Forward-mode tangents ran slower in it (5 tangents make every
+    scalar a (5,) vector), so :func:`accelerations` stays the gradients' form.
+    """
+    dph, dth, dal = qd
+    r, mt, d, h = p.r, p.m_torso, p.d_torso, p.h_seat
+    big_a = p.m_body * p.l_body + mt * h
+    c = mt * d
+    (ct, cta, ca), (st, sta, sa) = trig_q
+    m00 = (p.m_ball + p.m_body + mt) * r ** 2 + p.i_ball
+    m01 = r * (big_a * ct + c * cta)
+    m02 = r * c * cta
+    m22 = mt * d ** 2 + p.i_torso
+    m12 = m22 + mt * h * d * ca
+    m11 = p.m_body * p.l_body ** 2 + p.i_body + mt * (h ** 2 + d ** 2 + 2 * h * d * ca) + p.i_torso
+    d01_t, d01_a = -r * (big_a * st + c * sta), -r * c * sta
+    d02 = -r * c * sta
+    d11_a, d12_a = -2 * mt * h * d * sa, -mt * h * d * sa
+    m01d = d01_t * dth + d01_a * dal
+    m02d = d02 * (dth + dal)
+    m11d, m12d = d11_a * dal, d12_a * dal
+    mdot_qd = (m01d * dth + m02d * dal, m01d * dph + m11d * dth + m12d * dal, m02d * dph + m12d * dth)
+    half_t = d01_t * dph * dth + d02 * dph * dal
+    half_a = d01_a * dph * dth + d02 * dph * dal + 0.5 * d11_a * dth ** 2 + d12_a * dth * dal
+    dv_t, dv_a = p.g * -(big_a * st + c * sta), p.g * -c * sta
+    b0 = -tau + force * r + q_extra[0] - mdot_qd[0]
+    b1 = tau + force * p.l_base * ct + q_extra[1] - (mdot_qd[1] - half_t) - dv_t
+    b2 = tau_rider - p.k_trunk * q[2] - p.c_trunk * dal + q_extra[2] - (mdot_qd[2] - half_a) - dv_a
+    return _solve_sym3_scalars(m00, m01, m02, m11, m12, m22, b0, b1, b2)
 
 
 def linearize_locked(p: PlaneParams):

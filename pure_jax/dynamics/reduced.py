@@ -107,6 +107,47 @@ def _deriv(pps, iz, y, tau, tau_rider, force_robot):
     return (qd, qdd, yaw_rate, yaw_acc, vel_world)
 
 
+def _deriv_scalars(pps, iz, y, tau, tau_rider, force_robot):
+    """:func:`_deriv` with every quantity a per-rider scalar, each plane's written out
+    (``plane.accelerations_scalars``), and only the results stacked: under ``vmap`` each
+    operation is one whole-vector loop over the batch. The exact closed loop's form
+    (``make_step(form="scalars")``): it ran 0.88x the loop's time, but its forward-mode tangents
+    slower, so the gradients keep :func:`_deriv` (session 23, docs/throughput_log.md)."""
+    q, qd, yaw, yaw_rate, pos = y
+    yaw_acc = tau[2] / iz
+    cos, sin = _planes_trig(q)          # the planes' cos and sin, (2, 3) each, as _deriv takes them
+    trig = [((cos[i, 0], cos[i, 1], cos[i, 2]), (sin[i, 0], sin[i, 1], sin[i, 2])) for i in (0, 1)]
+    pp = [jax.tree_util.tree_map(lambda x, i=i: x[i], pps) for i in (0, 1)]
+    qs = [(q[i, 0], q[i, 1], q[i, 2]) for i in (0, 1)]
+    qds = [(qd[i, 0], qd[i, 1], qd[i, 2]) for i in (0, 1)]
+    # the turning frame's forces on the COMs (as in _deriv), through plane.horizontal_points
+    # (less the ball's r phi) and plane.horizontal_jacobian written out
+    rho, rho_d, jac = [], [], []
+    for i in (0, 1):
+        (ct, cta, _), (st, sta, _) = trig[i]
+        p = pp[i]
+        j_body = (p.r, p.l_body * ct, 0.0)
+        j_torso = (p.r, p.h_seat * ct + p.d_torso * cta, p.d_torso * cta)
+        jac.append((j_body, j_torso))
+        rho.append((p.l_body * st, p.h_seat * st + p.d_torso * sta))
+        rho_d.append((j_body[1] * qds[i][1], j_torso[1] * qds[i][1] + j_torso[2] * qds[i][2]))
+    masses = [(pp[i].m_body, pp[i].m_torso) for i in (0, 1)]
+    fx = [masses[0][k] * (yaw_acc * rho[1][k] + 2 * yaw_rate * rho_d[1][k] + yaw_rate ** 2 * rho[0][k]) for k in (0, 1)]
+    fy = [masses[1][k] * (-yaw_acc * rho[0][k] - 2 * yaw_rate * rho_d[0][k] + yaw_rate ** 2 * rho[1][k])
+          for k in (0, 1)]
+    forces = (fx, fy)
+    q_extra = [tuple(forces[i][0] * jac[i][0][j] + forces[i][1] * jac[i][1][j] for j in range(3)) for i in (0, 1)]
+    sin_tilt = (trig[0][1][0], trig[1][1][0])     # the yaw torque's tilt components, as in _deriv
+    tau_planes = (tau[0] + tau[2] * sin_tilt[1], tau[1] - tau[2] * sin_tilt[0])
+    acc = [plane.accelerations_scalars(pp[i], qs[i], qds[i], tau_planes[i], tau_rider[i], force_robot[i],
+                                       q_extra[i], trig[i]) for i in (0, 1)]
+    qdd = jnp.stack([jnp.stack([acc[0][0] + yaw_rate * qds[1][0], acc[0][1], acc[0][2]]),
+                     jnp.stack([acc[1][0] - yaw_rate * qds[0][0], acc[1][1], acc[1][2]])])
+    r = pps.r[0]
+    vel_world = rot2(yaw) @ (r * qd[:, 0])
+    return (qd, qdd, yaw_rate, yaw_acc, vel_world)
+
+
 def _add(a, b, s):
     """a + s * b over matching pytrees (the states of the integrators below)."""
     return jax.tree_util.tree_map(lambda u, v: u + s * v, a, b)
@@ -133,9 +174,14 @@ def measure(state: ReducedState, r):
     return state.q[:, 1], state.qd[:, 1], r * state.qd[:, 0], state.yaw_rate
 
 
-def make_step(gains: lqr.Gains = None, substeps: int = SUBSTEPS, integrator: str = INTEGRATOR):
+#: The derivative's forms: the same equations, stacked per plane or as per-rider scalars.
+FORMS = {"stacked": _deriv, "scalars": _deriv_scalars}
+
+
+def make_step(gains: lqr.Gains = None, substeps: int = SUBSTEPS, integrator: str = INTEGRATOR, form: str = "stacked"):
     gains = lqr.GAINS if gains is None else gains
     integrate = INTEGRATORS[integrator]
+    deriv = FORMS[form]
 
     def step(state: ReducedState, cmd: Command, torso_torque, ext_force, rider) -> ReducedState:
         rp, pps = _planes(rider)
@@ -145,7 +191,7 @@ def make_step(gains: lqr.Gains = None, substeps: int = SUBSTEPS, integrator: str
         ctrl, tau = lqr.control(gains, state.ctrl, tilt, tilt_rate, vel_robot, yaw_rate, cmd.vel, cmd.yaw_rate)
         tau_rider = jnp.asarray(torso_torque, float)
         force_robot = rot2(state.yaw).T @ jnp.asarray(ext_force, float)
-        f = lambda y: _deriv(pps, iz, y, tau, tau_rider, force_robot)
+        f = lambda y: deriv(pps, iz, y, tau, tau_rider, force_robot)
         y = (state.q, state.qd, state.yaw, state.yaw_rate, state.pos)
         h = DT / substeps
         y = jax.lax.fori_loop(0, substeps, lambda i, yy: integrate(f, yy, h), y)
@@ -169,9 +215,10 @@ def observe(state: ReducedState) -> Observation:
                        fallen=state.fallen, diverged=state.diverged)
 
 
-def reduced_backend(gains: lqr.Gains = None, substeps: int = SUBSTEPS) -> Backend:
-    """The reduced backend; ``gains`` (possibly traced) replace the designed LQR-PI gains."""
-    return Backend(name="reduced", dt=DT, init=init, step=make_step(gains, substeps), observe=observe)
+def reduced_backend(gains: lqr.Gains = None, substeps: int = SUBSTEPS, form: str = "stacked") -> Backend:
+    """The reduced backend; ``gains`` (possibly traced) replace the designed LQR-PI gains;
+    ``form``: the derivative's (:data:`FORMS`; the exact closed loop runs ``"scalars"``)."""
+    return Backend(name="reduced", dt=DT, init=init, step=make_step(gains, substeps, form=form), observe=observe)
 
 
 def set_tilt(state: ReducedState, tilt) -> ReducedState:
