@@ -166,6 +166,26 @@ def horizontal_jacobian(p: PlaneParams, q, trig_q=None):
                       jnp.stack([p.r + z, p.h_seat * ct + p.d_torso * cta, p.d_torso * cta])])
 
 
+def _mass_terms(p: PlaneParams, trig_q):
+    """The mass matrix's six distinct entries, their partial derivatives (d m01 / d theta,
+    d m01 / d alpha, d m02 / d theta = d m02 / d alpha, d m11 / d alpha, d m12 / d alpha; the
+    others are constant), and (A, c) = (m_body l + m_torso h, m_torso d), from the plane's trig."""
+    r, mt, d, h = p.r, p.m_torso, p.d_torso, p.h_seat
+    big_a = p.m_body * p.l_body + mt * h
+    c = mt * d
+    (ct, cta, ca), (st, sta, sa) = trig_q
+    m00 = (p.m_ball + p.m_body + mt) * r ** 2 + p.i_ball
+    m01 = r * (big_a * ct + c * cta)
+    m02 = r * c * cta
+    m22 = mt * d ** 2 + p.i_torso
+    m12 = m22 + mt * h * d * ca
+    m11 = p.m_body * p.l_body ** 2 + p.i_body + mt * (h ** 2 + d ** 2 + 2 * h * d * ca) + p.i_torso
+    d01_t, d01_a = -r * (big_a * st + c * sta), -r * c * sta
+    d02 = -r * c * sta                      # same for theta and alpha
+    d11_a, d12_a = -2 * mt * h * d * sa, -mt * h * d * sa
+    return (m00, m01, m02, m11, m12, m22), (d01_t, d01_a, d02, d11_a, d12_a), (big_a, c)
+
+
 def accelerations(p: PlaneParams, q, qd, tau, tau_rider, force, q_extra=0.0, trig_q=None):
     """q_ddot of one plane, the same equations in closed form (fast path of the reduced model).
 
@@ -178,21 +198,9 @@ def accelerations(p: PlaneParams, q, qd, tau, tau_rider, force, q_extra=0.0, tri
     ``q_extra`` (3,) adds generalised forces (e.g. the yawing frame's); ``trig_q``: :func:`trig` of q.
     """
     dth, dal = qd[1], qd[2]
-    r, mt, d, h = p.r, p.m_torso, p.d_torso, p.h_seat
-    big_a = p.m_body * p.l_body + mt * h
-    c = mt * d
     trig_q = trig(q) if trig_q is None else trig_q
     (ct, cta, ca), (st, sta, sa) = trig_q
-    m00 = (p.m_ball + p.m_body + mt) * r ** 2 + p.i_ball
-    m01 = r * (big_a * ct + c * cta)
-    m02 = r * c * cta
-    m22 = mt * d ** 2 + p.i_torso
-    m12 = m22 + mt * h * d * ca
-    m11 = p.m_body * p.l_body ** 2 + p.i_body + mt * (h ** 2 + d ** 2 + 2 * h * d * ca) + p.i_torso
-    # partial derivatives of M (only m01, m02, m11, m12 vary)
-    d01_t, d01_a = -r * (big_a * st + c * sta), -r * c * sta
-    d02 = -r * c * sta                      # same for theta and alpha
-    d11_a, d12_a = -2 * mt * h * d * sa, -mt * h * d * sa
+    (m00, m01, m02, m11, m12, m22), (d01_t, d01_a, d02, d11_a, d12_a), (big_a, c) = _mass_terms(p, trig_q)
     # M_dot qd
     m01d = d01_t * dth + d01_a * dal
     m02d = d02 * (dth + dal)
@@ -222,19 +230,9 @@ def accelerations_scalars(p: PlaneParams, q, qd, tau, tau_rider, force, q_extra,
     scalar a (5,) vector), so :func:`accelerations` stays the gradients' form.
     """
     dph, dth, dal = qd
-    r, mt, d, h = p.r, p.m_torso, p.d_torso, p.h_seat
-    big_a = p.m_body * p.l_body + mt * h
-    c = mt * d
+    r = p.r
     (ct, cta, ca), (st, sta, sa) = trig_q
-    m00 = (p.m_ball + p.m_body + mt) * r ** 2 + p.i_ball
-    m01 = r * (big_a * ct + c * cta)
-    m02 = r * c * cta
-    m22 = mt * d ** 2 + p.i_torso
-    m12 = m22 + mt * h * d * ca
-    m11 = p.m_body * p.l_body ** 2 + p.i_body + mt * (h ** 2 + d ** 2 + 2 * h * d * ca) + p.i_torso
-    d01_t, d01_a = -r * (big_a * st + c * sta), -r * c * sta
-    d02 = -r * c * sta
-    d11_a, d12_a = -2 * mt * h * d * sa, -mt * h * d * sa
+    (m00, m01, m02, m11, m12, m22), (d01_t, d01_a, d02, d11_a, d12_a), (big_a, c) = _mass_terms(p, trig_q)
     m01d = d01_t * dth + d01_a * dal
     m02d = d02 * (dth + dal)
     m11d, m12d = d11_a * dal, d12_a * dal
