@@ -39,8 +39,9 @@ def _physics(patch):
     from pure_jax.dynamics import reduced
     import jax
     # a derivative that is a small multiple of the state: the integrator's adds stay, the
-    # equations of motion (both planes, twice a tick) go
-    patch(reduced, "_deriv", lambda pps, iz, y, *a: jax.tree_util.tree_map(lambda v: 1e-3 * v, y))
+    # equations of motion (both planes, twice a tick) go, in each of the derivative's forms
+    fake = lambda pps, iz, y, *a: jax.tree_util.tree_map(lambda v: 1e-3 * v, y)
+    patch(reduced, "FORMS", {form: fake for form in reduced.FORMS})
 
 
 def _strip_sums(patch):
@@ -88,8 +89,8 @@ def _contact_selection(patch):
 
 #: The parts, in the order printed.
 PARTS = {
-    "physics": Part("the reduced model's derivative (sim._control_tick's backend.step: both planes, "
-                    "two evaluations a tick) -> 1e-3 times the state", _physics),
+    "physics": Part("the reduced model's derivative (reduced.FORMS: both planes, two evaluations a "
+                    "tick) -> 1e-3 times the state", _physics),
     "strip_sums": Part("the exact strip sums (papf.controller._strip_sums_exact, per tick) -> 0; their "
                        "per-scan moments (_split_features) go with them", _strip_sums),
     "scan": Part("the ray casting of the culled boxes (world.scan.scan_ordered, per period) -> 5 m on "
@@ -122,6 +123,9 @@ def ablate(batch: int, seconds: float, rounds: int, parts: list[str]) -> list[di
             setattr(module, attr, value)
         if name != "full":
             PARTS[name].apply(patch)
+        # the backends (and the step functions they close over) are built once and cached
+        sim.get_backend.cache_clear()
+        sim._exact_loop_backend.cache_clear()
         try:
             one = jax.jit(lambda p, *a: sim._vmapped(cfg, False, p, *a, 0.0),
                           compiler_options=sim.loop_compiler_options())
@@ -130,6 +134,8 @@ def ablate(batch: int, seconds: float, rounds: int, parts: list[str]) -> list[di
         finally:
             for module, attr, value in reversed(saved):
                 setattr(module, attr, value)
+            sim.get_backend.cache_clear()
+            sim._exact_loop_backend.cache_clear()
         programs[name] = (run, inputs)
     timed = _time_in_turns(programs, rounds)
     full = timed["full"]
