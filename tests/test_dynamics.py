@@ -166,8 +166,8 @@ def test_closed_form_equals_lagrangian_autodiff():
 
 @pytest.mark.parametrize("form", ["stacked", "scalars"])
 def test_reduced_derivative_equals_lagrangian_autodiff_with_the_turning_frame(form):
-    """reduced._deriv and reduced._deriv_scalars (the same equations as per-rider scalars) against a reference assembled from
-    autodiff: each plane's Lagrangian accelerations (plane.accelerations_autodiff), the COMs'
+    """reduced._deriv and reduced._deriv_scalars (the same equations as per-rider scalars)
+    against a reference assembled from autodiff: each plane's Lagrangian accelerations (plane.accelerations_autodiff), the COMs'
     horizontal Jacobians by jacfwd of plane.horizontal_points, and the turning frame's Euler,
     Coriolis and centrifugal forces through them, as the module docstring states them."""
     from pure_jax.dynamics import reduced

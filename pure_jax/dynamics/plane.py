@@ -81,9 +81,7 @@ def mass_matrix(p: PlaneParams, q):
 
 def _adjugate_sym3(m00, m01, m02, m11, m12, m22):
     """The adjugate (symmetric) and determinant of [[m00, m01, m02], [m01, m11, m12], [m02, m12, m22]]."""
-    c00, c01, c02 = m11 * m22 - m12 * m12, m12 * m02 - m01 * m22, m01 * m12 - m11 * m02
-    c11, c12, c22 = m00 * m22 - m02 * m02, m01 * m02 - m00 * m12, m00 * m11 - m01 * m01
-    det = m00 * c00 + m01 * c01 + m02 * c02
+    (c00, c01, c02, c11, c12, c22), det = _cofactors_sym3(m00, m01, m02, m11, m12, m22)
     return jnp.array([[c00, c01, c02], [c01, c11, c12], [c02, c12, c22]]), det
 
 
@@ -116,7 +114,8 @@ def _sym3_apply(c, b0, b1, b2):
 
 
 def _cofactors_sym3(m00, m01, m02, m11, m12, m22):
-    """:func:`_adjugate_sym3` as its six distinct entries (a tuple of scalars) and the determinant."""
+    """The adjugate's six distinct entries (c00, c01, c02, c11, c12, c22) and the determinant of
+    the symmetric 3x3 of these entries (:func:`_adjugate_sym3` lays them out as the matrix)."""
     c00, c01, c02 = m11 * m22 - m12 * m12, m12 * m02 - m01 * m22, m01 * m12 - m11 * m02
     c11, c12, c22 = m00 * m22 - m02 * m02, m01 * m02 - m00 * m12, m00 * m11 - m01 * m01
     return (c00, c01, c02, c11, c12, c22), m00 * c00 + m01 * c01 + m02 * c02
