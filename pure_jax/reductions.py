@@ -1,4 +1,4 @@
-"""Short sums as XLA:CPU runs them fast inside the vmapped closed loop.
+"""Short sums and minima as XLA:CPU runs them fast inside the vmapped closed loop.
 
 XLA:CPU hands a lone ``reduce`` of at least 4096 elements (operand or result) to YNNPACK,
 whose call costs about 20 us however little there is to add: at batch 512 a tick's
@@ -7,6 +7,11 @@ were a sixth of its time (``python -m bench.profile``, session 8). A variadic re
 sums over the same axis in one, stays XLA's own loop, which adds them in a few
 microseconds. (Writing the sums out as chains of adds is as cheap alone, but then XLA fuses
 them into every consumer and recomputes their producers there: the loop got slower.)
+
+The least entry and its index (:func:`lanes_first`, the contact boxes' selection) likewise: a
+reduction along a few dozen boxes runs one element at a time, so the boxes are laid out in
+rows of 8 lanes (:func:`lanes`), reduced over the rows (one vector loop) and then across the
+lanes.
 """
 from __future__ import annotations
 
@@ -47,3 +52,51 @@ def _sums_jvp(axis, primals, tangents):
 def sum(x, axis: int = -1):  # noqa: A001 (mirrors jnp.sum)
     """``jnp.sum(x, axis)`` as a variadic reduce (:func:`sums`)."""
     return sums(x, axis=axis)[0]
+
+
+def _first(a, b):
+    """Of two (value, index) pairs, the one first in the order of value, then index (NaN last)."""
+    (va, ia), (vb, ib) = a, b
+    take_a = (va < vb) | ((va == vb) & (ia < ib)) | jnp.isnan(vb)
+    return jnp.where(take_a, va, vb), jnp.where(take_a, ia, ib)
+
+
+def min_first(x, idx, axis: int = -1):
+    """The least of ``x`` along ``axis`` and the ``idx`` (int32, same shape) beside it, ties to
+    the lower ``idx``: one variadic reduce, XLA's own loop (a lone ``jnp.min`` of 4096 elements
+    or more goes to YNNPACK, about 20 us a call at batch 512). NaNs are never the least. No
+    derivative (JAX has none for a generic reduce): callers stop the gradient of ``x``.
+
+    Use both results: in the smooth objective's program (``bench.run.gradient_programs``),
+    with the last round's value unused, StableHLO's canonicaliser crashed while compiling (a
+    segmentation fault in ``ReduceOpUnusedResultCanon``, jaxlib 0.10; small programs compile).
+    :func:`lanes_first` ends with elementwise steps instead, whose unused results are plain
+    dead code."""
+    init = (jnp.array(jnp.inf, x.dtype), jnp.array(jnp.iinfo(jnp.int32).max, jnp.int32))
+    return jax.lax.reduce((x, idx.astype(jnp.int32)), init, _first, (axis % x.ndim,))
+
+
+#: Lanes of :func:`lanes` (an AVX2 vector of float32).
+LANES = 8
+
+
+def lanes(x, fill):
+    """``x`` (1-D) padded with ``fill`` to whole rows of :data:`LANES` and laid out (rows,
+    LANES), with the flat index of each entry beside it: a reduction over the rows first is
+    one vector loop across the lanes (XLA:CPU runs a reduction along the minor axis of a few
+    dozen entries as a scalar loop, one element at a time)."""
+    n = x.shape[0]
+    pad = (-n) % LANES
+    x = jnp.concatenate([x, jnp.full((pad,), fill, x.dtype)]).reshape(-1, LANES)
+    return x, jnp.arange(n + pad, dtype=jnp.int32).reshape(-1, LANES)
+
+
+def lanes_first(rows, flat):
+    """The least entry of :func:`lanes`' ``rows`` and its flat index (the lower on ties, NaN
+    never): the rows reduced first (:func:`min_first`, across the lanes at once), then the
+    lanes pairwise, elementwise."""
+    v, i = min_first(rows, flat, 0)
+    while v.shape[-1] > 1:
+        v, i = _first((v[0::2], i[0::2]), (v[1::2], i[1::2]))
+    return v[0], i[0]
+

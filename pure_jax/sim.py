@@ -450,18 +450,27 @@ def _contact_boxes(cfg: SimConfig, g: _Geo, course, pos, speed):
 
 def _smallest(x, k: int):
     """The ``k`` smallest of ``x`` (1-D) and their indices, smallest first, ties by lower index:
-    ``top_k(-x, k)``'s choice. By k rounds of argmin: inside the compiled loop XLA:CPU turns
-    top_k into a full sort of every row, about 2 ms a period at batch 512 for 9 of 72 boxes."""
-    iota = jnp.arange(x.shape[0])
-    # +inf entries (masked boxes) rank below the taken ones (+inf), so none is taken twice
-    key = jnp.where(x == jnp.inf, jnp.finfo(x.dtype).max, x)
-    vals, idx = [], []
+    ``top_k(-x, k)``'s choice (inside the compiled loop XLA:CPU turns top_k into a full sort
+    of every row, about 2 ms a period at batch 512 for 9 of 72 boxes).
+
+    By k rounds, each the least entry after the one taken last (in the order of value, then
+    index), over :func:`reductions.lanes`' rows first: each round is one vector loop across
+    the lanes and a short one over them, with nothing written back between rounds. (k rounds
+    of ``argmin``, each masking the entry it took, ran the loop 1.07x slower: XLA:CPU reduces
+    along the 72 boxes one element at a time, session 24.)"""
+    n = x.shape[0]
+    # +inf entries (masked boxes) rank after every finite one, by index; the padding after them
+    sx = jax.lax.stop_gradient(x)    # (no derivative through the choice; x[idx] has one)
+    key, flat = reductions.lanes(jnp.where(sx == jnp.inf, jnp.finfo(x.dtype).max, sx), jnp.inf)
+    big = jnp.iinfo(jnp.int32).max
+    last_v, last_i = jnp.array(-jnp.inf, x.dtype), jnp.int32(-1)
+    idx = []
     for _ in range(k):
-        i = jnp.argmin(key)
-        vals.append(x[i])
-        idx.append(i)
-        key = jnp.where(iota == i, jnp.inf, key)
-    return jnp.stack(vals), jnp.stack(idx).astype(jnp.int32)
+        after = (key > last_v) | ((key == last_v) & (flat > last_i))
+        last_v, last_i = reductions.lanes_first(jnp.where(after, key, jnp.inf), jnp.where(after, flat, big))
+        idx.append(jnp.minimum(last_i, n - 1))   # (k <= n: never the padding)
+    idx = jnp.stack(idx)
+    return x[idx], idx
 
 
 class _Boxes(NamedTuple):
