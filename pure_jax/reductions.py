@@ -100,3 +100,28 @@ def lanes_first(rows, flat):
         v, i = _first((v[0::2], i[0::2]), (v[1::2], i[1::2]))
     return v[0], i[0]
 
+
+
+def lane_sums(*xs):
+    """The sums of :func:`lanes`-shaped (rows, LANES) arrays, each to a scalar: over the rows
+    first (one variadic reduce, a vector loop across the lanes), then across the lanes
+    pairwise. The order of the adds is fixed by the shape alone, whatever the batch (a lone
+    ``jnp.sum`` goes to YNNPACK, which adds in an order that depends on the batch size)."""
+    return _lane_sums(*xs)
+
+
+@jax.custom_jvp
+def _lane_sums(*xs):
+    zero = jnp.zeros((), xs[0].dtype)
+    out = jax.lax.reduce(xs, (zero,) * len(xs), lambda a, b: tuple(u + v for u, v in zip(a, b)), (0,))
+    res = []
+    for v in out:
+        while v.shape[-1] > 1:
+            v = v[0::2] + v[1::2]
+        res.append(v[0])
+    return tuple(res)
+
+
+@_lane_sums.defjvp
+def _lane_sums_jvp(primals, tangents):
+    return _lane_sums(*primals), tuple(jnp.sum(t) for t in tangents)

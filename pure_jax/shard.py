@@ -6,8 +6,8 @@ all before any is awaited, so the devices run together; on CPU devices compiled 
 loaded onto the others, :class:`jit`). The
 rollout is embarrassingly parallel, and a trial's figures do not depend on which other
 trials share its batch (tests/test_scale.py), so results are bit-identical to one device.
-(Nor, up to about a hundred trials a batch, on its size; between 96 and 512 trials the
-controller's strip sums round otherwise in their last bit, ``python -m bench.batch_dependence``.
+(Nor, with the exact controller, on its size: ``python -m bench.batch_dependence``; the
+smooth controller's strip sums round otherwise in their last bit between 96 and 512 trials.
 ``optimise.trials.run_trials`` gives each device the same shape whatever the device count.)
 (A ``shard_map`` over a mesh was not: XLA compiles the per-device program of a partitioned
 module differently, which moved a continuous figure in its last bits.) On CPUs, several

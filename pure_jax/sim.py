@@ -729,11 +729,14 @@ def batched_rollout(cfg: SimConfig, params: ControllerParams, mode, profile, cou
     Called outside a trace with several local devices, each device runs its contiguous share
     of the batch (:func:`pure_jax.shard.over_devices`): the very program one device would run
     on that share, all at once. A trial's figures do not depend on which trials share its
-    batch, so the results (numpy, on the host) are bit-identical to one device's where the
-    batch and its shares are both at most 96 trials (the tuner's) or both 512 or more
-    (bench/sharding.py: 1024 against 512 + 512); between, the controller's strip sums may round
-    otherwise in their last bit (``python -m bench.batch_dependence``). Under a
-    trace (inside another ``jit``) it is the one-device program on the whole batch.
+    batch, so the results (numpy, on the host) are bit-identical to one device's. For the
+    exact controller (a temperature of 0) that holds at any batch size: since its far strip
+    sums are ``reductions.lane_sums`` (session 24), 12 trials got the same figures alone and in
+    batches of 24, 96, 512 and 840 (``python -m bench.batch_dependence``; as ``jnp.sum`` they
+    rounded otherwise in batches of 512 and 840). The smooth controller's strip sums are
+    ``jnp.sum``: its results are exact while the batch and its shares are both at most 96
+    trials (the tuner's) or both 512 or more. Under a trace (inside another ``jit``) it is the
+    one-device program on the whole batch.
 
     A Python-number ``temperature`` (the default 0.0) is compiled in: the controller then
     traces its exact form alone (an array traces both forms and selects, see papf).

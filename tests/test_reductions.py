@@ -84,3 +84,25 @@ def test_lanes_first_is_the_first_least_entry_worked_by_hand():
     np.testing.assert_array_equal(np.asarray(got[1]), np.argmin(b, axis=1))
     np.testing.assert_array_equal(np.asarray(got[0]), np.min(b, axis=1))
 
+
+
+def test_lane_sums_add_the_rows_then_the_lanes_pairwise():
+    """reductions.lane_sums (the exact strip sums' far beams): rows first, then lanes in pairs.
+    Worked by hand where the order shows in float32: 2^24 + 1 rounds back to 2^24."""
+    big = 2.0 ** 24
+    x = np.zeros((2, 8), np.float32)
+    x[0, 0], x[0, 1], x[1, 0] = big, 1.0, 1.0      # lane 0: big + 1 -> big; lane 1: 1
+    # rows: [big, 1, 0...]; lanes in pairs: (big + 1) -> big, then + 0 ... = big
+    s, c = reductions.lane_sums(jnp.asarray(x), jnp.asarray(np.ones((2, 8), np.float32)))
+    assert float(s) == big and float(c) == 16.0
+    x[0, 2] = 1.0                                    # lanes 1 and 2 meet only after lane 0 + 1
+    x[0, 3] = 1.0                                    # (1 + 1) + (big + 1)... = big + 2 exactly
+    s, = reductions.lane_sums(jnp.asarray(x))
+    assert float(s) == big + 2.0                     # a running sum from big would give big
+    # batched, and differentiated as jnp.sum
+    b = jnp.asarray(np.random.default_rng(0).uniform(size=(5, 3, 8)).astype(np.float32))
+    np.testing.assert_allclose(jax.vmap(lambda r: reductions.lane_sums(r)[0])(b), b.sum((1, 2)), rtol=1e-6)
+    g = jax.grad(lambda r: reductions.lane_sums(r * r)[0])(b[0])
+    np.testing.assert_allclose(g, 2.0 * b[0], rtol=1e-6)
+    t = jax.jvp(lambda r: reductions.lane_sums(r)[0], (b[0],), (jnp.ones_like(b[0]),))[1]
+    assert float(t) == 24.0

@@ -149,11 +149,12 @@ def test_a_trials_figures_do_not_depend_on_the_trials_beside_it():
 
     Not every batch: over 6 s on st_narrow and zz_wide, 12 trials got the same figures in
     batches of 12, 24 and 96, and other last bits (intrusiveness, oscillation, clearance...) in
-    batches of 512 and 840 (session 16, `python -m bench.batch_dependence`). The controller's strip sums
-    over the beams are jnp.sum, which YNNPACK adds in an order that changes between those
-    sizes; as reductions.sums they agreed, but made the closed loop 8 % slower and the smooth
-    objective 55 % (bench.ab). The device split stays exact where the per-device shape does not
-    depend on the device count (run_trials' chunk) and in the tuner's batches (tens of trials)."""
+    batches of 512 and 840 (session 16, `python -m bench.batch_dependence`). The exact
+    controller's far strip sums were jnp.sum, which YNNPACK adds in an order that changes
+    between those sizes; as reductions.lane_sums (session 24) the 12 agree in all four, and the loop
+    got faster. The smooth controller's are still jnp.sum (as reductions.sums the smooth
+    objective ran 55 % slower, bench.ab): its device split stays exact where the per-device
+    shape does not depend on the device count (run_trials' chunk) and in the tuner's batches."""
     import jax
     import jax.numpy as jnp
     from optimise import trials
@@ -199,3 +200,4 @@ def test_over_devices_runs_a_lone_trial_as_two_copies_and_keeps_one():
     assert seen and all(shapes == ((2, 3), (2,)) for shapes in seen)
     np.testing.assert_array_equal(y, 2.0 * x)
     np.testing.assert_array_equal(first, [5.0, 9.0])
+

@@ -77,6 +77,8 @@ import jax
 import jax.numpy as jnp
 import numpy as np
 
+from pure_jax import reductions
+
 Array = Any
 
 #: The strips, padding zone and critical geometry of onboard.md (m).
@@ -165,12 +167,12 @@ class StripSplit(NamedTuple):
 class SplitFeatures(NamedTuple):
     """The per-scan part of the split exact strip sums (:func:`prepare_scan` with a split)."""
 
-    fb_r_pad: Array   # (Kx,) padded range of the far front/back beams
-    fb_inv: Array     # (Kx,) their 1 / r_pad
-    fb_c: Array       # (Kx,) their c_fb
-    lr_r_pad: Array   # (Ky,)
-    lr_inv: Array     # (Ky,)
-    lr_s: Array       # (Ky,) their s_lr
+    fb_r_pad: Array   # (ceil(Kx/8), 8) padded range of the far front/back beams (reductions.lanes: +inf pads)
+    fb_inv: Array     # (ceil(Kx/8), 8) their 1 / r_pad (0 pads)
+    fb_c: Array       # (ceil(Kx/8), 8) their c_fb (0 pads: no pad takes part)
+    lr_r_pad: Array   # (ceil(Ky/8), 8)
+    lr_inv: Array     # (ceil(Ky/8), 8)
+    lr_s: Array       # (ceil(Ky/8), 8) their s_lr
     fb_pos: Array     # (4,) near front/back beams with c > 0: sum c/r^2, sum c/r, sum c, count
     fb_neg: Array     # (4,) the same with c < 0 (used when ux < 0)
     lr_pos: Array     # (4,) near left/right beams with s > 0
@@ -211,9 +213,14 @@ def _split_features(params, split: StripSplit, c, s, r_pad, inv_r_pad, c_fb, s_l
     else:   # known when tracing (a Python bool): the ticks trace one form of the sums
         ok = bool(np.all(SPLIT_RANGE - np.minimum(np.asarray(pad, np.float64), 0.0)
                          <= 0.5 * np.asarray(dtu, np.float64)))
+    # the far beams in rows of 8 lanes (padded with beams that never take part), for the
+    # ticks' sums (reductions.lane_sums)
+    far = lambda x, idx, fill: reductions.lanes(x[idx], fill)[0]
     return SplitFeatures(
-        fb_r_pad=r_pad[split.fb_far], fb_inv=inv_r_pad[split.fb_far], fb_c=c_fb[split.fb_far],
-        lr_r_pad=r_pad[split.lr_far], lr_inv=inv_r_pad[split.lr_far], lr_s=s_lr[split.lr_far],
+        fb_r_pad=far(r_pad, split.fb_far, jnp.inf), fb_inv=far(inv_r_pad, split.fb_far, 0.0),
+        fb_c=far(c_fb, split.fb_far, 0.0),
+        lr_r_pad=far(r_pad, split.lr_far, jnp.inf), lr_inv=far(inv_r_pad, split.lr_far, 0.0),
+        lr_s=far(s_lr, split.lr_far, 0.0),
         fb_pos=mx[:, 0], fb_neg=mx[:, 1], lr_pos=my[:, 0], lr_neg=my[:, 1],
         floor=floor, ok=ok)
 
@@ -476,13 +483,17 @@ def _strip_sums_per_beam(feat, thr, ux, uy):
 def _strip_sums_split(sp: SplitFeatures, thr, ux, uy):
     """:func:`_strip_sums_per_beam` with the beam split of :class:`StripSplit` (valid while
     ``sp.ok``): the far beams tested one by one, the near ones from their moments, since
-    sum c (1/r - 1/thr)^2 = sum c/r^2 - (2/thr) sum c/r + (1/thr^2) sum c over them."""
+    sum c (1/r - 1/thr)^2 = sum c/r^2 - (2/thr) sum c/r + (1/thr^2) sum c over them.
+
+    The far beams come in rows of 8 lanes and add up by ``reductions.lane_sums``: the loop ran
+    0.95x the time it took with ``jnp.sum`` (YNNPACK's reduce), and the order of the adds no
+    longer depends on the batch size (session 24)."""
     it = 1.0 / thr
 
     def far(r_pad, inv, w, u):
         g = (r_pad <= thr) & (w * u > 0)
         d = inv - it
-        return jnp.sum(jnp.where(g, w * (d * d), 0.0)), jnp.sum(g.astype(d.dtype))
+        return reductions.lane_sums(jnp.where(g, w * (d * d), 0.0), g.astype(d.dtype))
 
     def near(pos, neg, u):
         m = jnp.where(u > 0, pos, jnp.where(u < 0, neg, jnp.zeros_like(pos)))
