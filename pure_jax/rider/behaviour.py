@@ -401,19 +401,26 @@ def _box_ahead(course, pos, d):
     yaw = jnp.asarray(course.box_yaw, jnp.float32)
     mask = jnp.asarray(course.box_mask, bool)
     cy, sy = jnp.cos(yaw), jnp.sin(yaw)
-    rel = pos - c
-    o = jnp.stack([rel[:, 0] * cy + rel[:, 1] * sy, -rel[:, 0] * sy + rel[:, 1] * cy], -1)  # (B, 2)
-    dl = jnp.stack([d[0] * cy + d[1] * sy, -d[0] * sy + d[1] * cy], -1)                    # (B, 2)
-    grow = h + w * jnp.abs(dl[:, ::-1])        # |n_local| = |(-dl_y, dl_x)|
-    small = jnp.abs(dl) < 1e-6
-    inv = 1.0 / jnp.where(small, 1e-6, dl)
-    t1 = (-grow - o) * inv
-    t2 = (grow - o) * inv
-    inside_slab = jnp.abs(o) <= grow
-    lo = jnp.where(small, jnp.where(inside_slab, -jnp.inf, jnp.inf), jnp.minimum(t1, t2))
-    hi = jnp.where(small, jnp.where(inside_slab, jnp.inf, -jnp.inf), jnp.maximum(t1, t2))
-    t_near = jnp.max(lo, axis=1)
-    t_far = jnp.min(hi, axis=1)
+    rel_x, rel_y = pos[0] - c[:, 0], pos[1] - c[:, 1]
+    # each box's two axes apart, as (B,) arrays: as (B, 2) stacks with a max and a min over
+    # their 2 axes (YNNPACK reductions) the loop ran 1.03x the time (session 24)
+    o = (rel_x * cy + rel_y * sy, -rel_x * sy + rel_y * cy)
+    dl = (d[0] * cy + d[1] * sy, -d[0] * sy + d[1] * cy)
+    grow = (h[:, 0] + w * jnp.abs(dl[1]), h[:, 1] + w * jnp.abs(dl[0]))      # |n_local| = |(-dl_y, dl_x)|
+
+    def slab(o, dl, grow):   # one axis: where the ray enters and leaves the grown slab
+        small = jnp.abs(dl) < 1e-6
+        inv = 1.0 / jnp.where(small, 1e-6, dl)
+        t1 = (-grow - o) * inv
+        t2 = (grow - o) * inv
+        inside_slab = jnp.abs(o) <= grow
+        lo = jnp.where(small, jnp.where(inside_slab, -jnp.inf, jnp.inf), jnp.minimum(t1, t2))
+        hi = jnp.where(small, jnp.where(inside_slab, jnp.inf, -jnp.inf), jnp.maximum(t1, t2))
+        return lo, hi
+
+    (lo_x, hi_x), (lo_y, hi_y) = slab(o[0], dl[0], grow[0]), slab(o[1], dl[1], grow[1])
+    t_near = jnp.maximum(lo_x, lo_y)
+    t_far = jnp.minimum(hi_x, hi_y)
     hit = mask & (t_near <= t_far) & (t_far >= 0.0)
     dist = jnp.where(hit, jnp.maximum(t_near, 0.0), PERCEPTION_RANGE)
     return jnp.minimum(jnp.min(dist, initial=PERCEPTION_RANGE), PERCEPTION_RANGE)
