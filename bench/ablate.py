@@ -87,6 +87,41 @@ def _contact_selection(patch):
           (jnp.arange(cfg.contact_boxes, dtype=jnp.int32) + (0.0 * pos[0]).astype(jnp.int32), jnp.bool_(True)))
 
 
+def _cull_order(patch):
+    import jax
+    import jax.numpy as jnp
+
+    def first_k(x, k):   # the cull's top_k (sim._scan_boxes, its only caller in the loop)
+        return x[:k], jnp.arange(k, dtype=jnp.int32) + (0.0 * x[0]).astype(jnp.int32)
+    patch(jax.lax, "top_k", first_k)
+
+
+def _rider_tick(patch):
+    from pure_jax.rider import behaviour
+    patch(behaviour, "tick", lambda profile, rs, pl, obs, draw, dt:
+          (rs, behaviour.RiderAction(torso_torque=0.0 * pl.desired_world, twist_deg=0.0 * obs.yaw)))
+
+
+def _rider_look(patch):
+    import jax.numpy as jnp
+    from pure_jax.rider import behaviour
+    # (nothing ahead would change nothing where no box lies within 7 m ahead)
+    patch(behaviour, "_box_ahead", lambda course, pos, d: jnp.float32(3.0) + 0.0 * pos[0])
+
+
+def _rider_room(patch):
+    import jax.numpy as jnp
+    from pure_jax.rider import behaviour
+    patch(behaviour, "_room_limits", lambda rs, s, profile: jnp.full(rs.room.shape, 10.0) + 0.0 * s)
+
+
+def _torso_noise(patch):
+    import jax
+    import jax.numpy as jnp
+    # (the bench's scans have no noise: the rider's torso noise is the loop's only draw)
+    patch(jax.random, "normal", lambda key, shape=(), dtype=jnp.float32: jnp.zeros(shape, dtype))
+
+
 #: The parts, in the order printed.
 PARTS = {
     "physics": Part("the reduced model's derivative (reduced.FORMS: both planes, two evaluations a "
@@ -101,6 +136,15 @@ PARTS = {
                      "contact", _contacts),
     "contact_selection": Part("the choice of the contact boxes (sim._contact_boxes, per period) -> the "
                               "first ones", _contact_selection),
+    "cull_order": Part("the scan cull's ranking (jax.lax.top_k in sim._scan_boxes, per period) -> the first "
+                       "boxes", _cull_order),
+    "rider_tick": Part("the rider's tick (rider.behaviour.tick: reaction delay, torso torque, twist) -> no "
+                       "torque, no twist", _rider_tick),
+    "rider_look": Part("the rider's look for the box ahead (behaviour._box_ahead, per period) -> a box "
+                       "3 m ahead", _rider_look),
+    "rider_room": Part("the rider's speed limits from the room ahead (behaviour._room_limits, per period) -> "
+                       "none", _rider_room),
+    "torso_noise": Part("the torso noise's draws (jax.random.normal, per period) -> zeros", _torso_noise),
 }
 
 
