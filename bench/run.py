@@ -77,9 +77,16 @@ def loop_program(backend: str, batch: int, seconds: float, n_beams: int = 360):
     return cfg, params, lambda *a: sim.batched_rollout(cfg, params, *a), _inputs(batch)
 
 
+#: Timed calls of the closed loop after its first (compiling) one: the report gives the best.
+#: (One call read 3736 and then 3581 rider-s/s in session 23, the second after a change that
+#: ran the loop 0.87x the time in turns: one call meets a shared machine's slow spells. The
+#: other figures are bests of several calls too.)
+LOOP_TIMED_CALLS = 3
+
+
 def closed_loop(backend: str, batch: int, seconds: float, n_beams: int = 360) -> dict:
     cfg, params, fn, inputs = loop_program(backend, batch, seconds, n_beams)
-    first, best, out = _time(fn, *inputs)
+    first, best, out = _time(fn, *inputs, repeats=LOOP_TIMED_CALLS)
     # the boxes each trial's scan tested per period, as the loop counted them
     boxes_scanned = float(np.mean(np.asarray(out.boxes_scanned)))
     flops, flops_error = None, None
@@ -89,7 +96,8 @@ def closed_loop(backend: str, batch: int, seconds: float, n_beams: int = 360) ->
         flops_error = f"{type(e).__name__}: {e}"
     return {"rider_seconds_per_s": batch * seconds / best, "batch": batch, "beams": n_beams,
             "scan_hz": cfg.control_hz / cfg.scan_every, "control_hz": cfg.control_hz, "sim_seconds": seconds,
-            "wall_s": best, "compile_s": max(first - best, 0.0), "flops_per_rider_second": flops,
+            "wall_s": best, "timed_calls": LOOP_TIMED_CALLS, "compile_s": max(first - best, 0.0),
+            "flops_per_rider_second": flops,
             **({"flops_error": flops_error} if flops_error else {}),
             "cull_boxes": cfg.cull_boxes, "contact_boxes": cfg.contact_boxes, "devices": jax.local_device_count(),
             "scan_boxes_per_period": boxes_scanned, "rider_plan_hz": cfg.control_hz / cfg.scan_every}
