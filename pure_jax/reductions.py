@@ -101,7 +101,6 @@ def lanes_first(rows, flat):
     return v[0], i[0]
 
 
-
 def lane_sums(*xs):
     """The sums of :func:`lanes`-shaped (rows, LANES) arrays, each to a scalar: over the rows
     first (one variadic reduce, a vector loop across the lanes), then across the lanes

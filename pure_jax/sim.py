@@ -456,7 +456,7 @@ def _smallest(x, k: int):
     By k rounds, each the least entry after the one taken last (in the order of value, then
     index), over :func:`reductions.lanes`' rows first: each round is one vector loop across
     the lanes and a short one over them, with nothing written back between rounds. (k rounds
-    of ``argmin``, each masking the entry it took, ran the loop 1.07x slower: XLA:CPU reduces
+    of ``argmin``, each masking the entry it took, ran the loop 1.03x slower: XLA:CPU reduces
     along the 72 boxes one element at a time, session 24.)"""
     n = x.shape[0]
     # +inf entries (masked boxes) rank after every finite one, by index; the padding after them
