@@ -171,7 +171,7 @@ def loop_flops_per_rider_second(cfg, params, inputs, boxes_scanned: float | None
     if ks < nb:
         f_sel += _flops(jax.vmap(lambda g, c, p: sim._scan_boxes(cfg, params, g, c, p, 0.5)), geo, course, pose)
     if kc < nb:
-        f_sel += _flops(jax.vmap(lambda g, c, p: sim._contact_boxes(cfg, g, c, p, 0.5)), geo, course, pose[:, :2])
+        f_sel += _flops(jax.vmap(lambda g, c, p: sim._contact_boxes(cfg, g, c, p, 0.5, lanes=True)), geo, course, pose[:, :2])
     chunks = -(-ks // 8) if boxes_scanned is None else boxes_scanned / 8
     per_scan = f_sel + f_chunk * chunks + f_prep
     scan_hz = cfg.control_hz / cfg.scan_every

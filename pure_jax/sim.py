@@ -436,14 +436,15 @@ def _scan_what_matters(cfg: SimConfig, params, boxes, near, n_strip, pose, angle
     return world_scan.scan_ordered(*boxes, pose, angles, more)
 
 
-def _contact_boxes(cfg: SimConfig, g: _Geo, course, pos, speed):
+def _contact_boxes(cfg: SimConfig, g: _Geo, course, pos, speed, lanes: bool = False):
     """The ``cfg.contact_boxes`` boxes nearest the robot (signed distance): every box the disc
     can touch during the period when the next nearest lies beyond ROBOT_RADIUS plus the
     period's reach (then the contacts, collision classes and penalty are the full course's).
-    Returns (indices (k,), exact ())."""
+    Returns (indices (k,), exact ()). ``lanes``: by :func:`_smallest`'s rounds over lanes (the
+    exact loop's form), else by :func:`_smallest_argmin` (the same choice)."""
     k = cfg.contact_boxes
     sd, _ = collisions.box_distance_trig(course.box_center, course.box_half, g.box_c, g.box_s, course.box_mask, pos)
-    nearest, idx = _smallest(sd, k + 1)
+    nearest, idx = (_smallest if lanes else _smallest_argmin)(sd, k + 1)
     reach = cfg.scan_every * cfg.dt * (speed + SPEED_MARGIN) + CULL_MARGIN
     return idx[:k], nearest[k] > collisions.ROBOT_RADIUS + reach
 
@@ -471,6 +472,22 @@ def _smallest(x, k: int):
         idx.append(jnp.minimum(last_i, n - 1))   # (k <= n: never the padding)
     idx = jnp.stack(idx)
     return x[idx], idx
+
+
+def _smallest_argmin(x, k: int):
+    """:func:`_smallest`'s choice by k rounds of ``argmin``, each masking the entry it took: the
+    smooth loops' form (with :func:`_smallest` their objective and its forward gradient ran
+    1.05x to 1.09x slower, ``python -m bench.ab``, session 24)."""
+    iota = jnp.arange(x.shape[0])
+    # +inf entries (masked boxes) rank below the taken ones (+inf), so none is taken twice
+    key = jnp.where(x == jnp.inf, jnp.finfo(x.dtype).max, x)
+    vals, idx = [], []
+    for _ in range(k):
+        i = jnp.argmin(key)
+        vals.append(x[i])
+        idx.append(i)
+        key = jnp.where(iota == i, jnp.inf, key)
+    return jnp.stack(vals), jnp.stack(idx).astype(jnp.int32)
 
 
 class _Boxes(NamedTuple):
@@ -605,7 +622,8 @@ def _scan_period(cfg: SimConfig, params, mode, temperature, profile, course, tes
     features = papf.prepare_scan(params, ranges, angles, temperature, split)
     s = s._replace(ranges=ranges.astype(s.ranges.dtype), key=key)
     if contacts_culled:
-        cidx, contacts_exact = _contact_boxes(cfg, g, course, pose.pos, speed)
+        exact_loop = _is_number(temperature) and temperature <= 0
+        cidx, contacts_exact = _contact_boxes(cfg, g, course, pose.pos, speed, lanes=exact_loop)
         exact = exact & contacts_exact
         boxes = _Boxes(course.box_center[cidx], course.box_half[cidx], g.box_c[cidx], g.box_s[cidx],
                        course.box_mask[cidx])
