@@ -281,6 +281,13 @@ def _is_number(x) -> bool:
     return isinstance(x, (int, float)) and not isinstance(x, bool)
 
 
+def _exact_loop(temperature) -> bool:
+    """Whether the loop runs the exact controller alone: a temperature of 0 (or less) known when
+    tracing. Such a loop takes its own forms (the scan of what matters, the scalar derivative,
+    the contact selection over lanes); the smooth loops and their gradients keep theirs."""
+    return _is_number(temperature) and temperature <= 0
+
+
 class _Geo(NamedTuple):
     """What a rollout computes once from its course (constant over the trial)."""
 
@@ -517,7 +524,7 @@ def _control_tick(cfg: SimConfig, params, mode, temperature, profile, course, g,
     s, sub, top_speed = carry
     # sub: the collision state of the period's contact boxes (None: every box); plan: the
     # rider's plan of the period; draw: (2,) normal numbers for this tick's torso noise
-    backend = _exact_loop_backend(cfg.backend) if _is_number(temperature) and temperature <= 0 else get_backend(cfg.backend)
+    backend = _exact_loop_backend(cfg.backend) if _exact_loop(temperature) else get_backend(cfg.backend)
     dt = cfg.dt
     obs = backend.observe(s.phys)
     rider_state, action = behaviour.tick(profile, s.rider, plan, obs, draw, dt)
@@ -608,7 +615,7 @@ def _scan_period(cfg: SimConfig, params, mode, temperature, profile, course, tes
     if culled:
         idx, strip, near = _scan_boxes(cfg, params, g, course, pose3, speed)
         scan_boxes = tuple(x[idx] for x in scan_boxes)
-    if culled and _is_number(temperature) and temperature <= 0:
+    if culled and _exact_loop(temperature):
         ranges, n_scanned = _scan_what_matters(cfg, params, scan_boxes, near[idx], jnp.sum(strip), pose3, angles, reads)
     else:
         ranges = world_scan.scan_trig(*scan_boxes, pose3, angles)
@@ -622,8 +629,7 @@ def _scan_period(cfg: SimConfig, params, mode, temperature, profile, course, tes
     features = papf.prepare_scan(params, ranges, angles, temperature, split)
     s = s._replace(ranges=ranges.astype(s.ranges.dtype), key=key)
     if contacts_culled:
-        exact_loop = _is_number(temperature) and temperature <= 0
-        cidx, contacts_exact = _contact_boxes(cfg, g, course, pose.pos, speed, lanes=exact_loop)
+        cidx, contacts_exact = _contact_boxes(cfg, g, course, pose.pos, speed, lanes=_exact_loop(temperature))
         exact = exact & contacts_exact
         boxes = _Boxes(course.box_center[cidx], course.box_half[cidx], g.box_c[cidx], g.box_s[cidx],
                        course.box_mask[cidx])

@@ -85,7 +85,6 @@ def test_lanes_first_is_the_first_least_entry_worked_by_hand():
     np.testing.assert_array_equal(np.asarray(got[0]), np.min(b, axis=1))
 
 
-
 def test_lane_sums_add_the_rows_then_the_lanes_pairwise():
     """reductions.lane_sums (the exact strip sums' far beams): rows first, then lanes in pairs.
     Worked by hand where the order shows in float32: 2^24 + 1 rounds back to 2^24."""
@@ -95,8 +94,8 @@ def test_lane_sums_add_the_rows_then_the_lanes_pairwise():
     # rows: [big, 1, 0...]; lanes in pairs: (big + 1) -> big, then + 0 ... = big
     s, c = reductions.lane_sums(jnp.asarray(x), jnp.asarray(np.ones((2, 8), np.float32)))
     assert float(s) == big and float(c) == 16.0
-    x[0, 2] = 1.0                                    # lanes 1 and 2 meet only after lane 0 + 1
-    x[0, 3] = 1.0                                    # (1 + 1) + (big + 1)... = big + 2 exactly
+    x[0, 2] = 1.0                                    # lanes: [big, 1, 1, 1, 0...]; in pairs
+    x[0, 3] = 1.0                                    # (big + 1) -> big, (1 + 1) = 2: big + 2 exactly
     s, = reductions.lane_sums(jnp.asarray(x))
     assert float(s) == big + 2.0                     # a running sum from big would give big
     # batched, and differentiated as jnp.sum

@@ -200,4 +200,3 @@ def test_over_devices_runs_a_lone_trial_as_two_copies_and_keeps_one():
     assert seen and all(shapes == ((2, 3), (2,)) for shapes in seen)
     np.testing.assert_array_equal(y, 2.0 * x)
     np.testing.assert_array_equal(first, [5.0, 9.0])
-
