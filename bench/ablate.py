@@ -116,10 +116,10 @@ def _rider_room(patch):
 
 
 def _torso_noise(patch):
-    import jax
     import jax.numpy as jnp
+    from pure_jax import threefry
     # (the bench's scans have no noise: the rider's torso noise is the loop's only draw)
-    patch(jax.random, "normal", lambda key, shape=(), dtype=jnp.float32: jnp.zeros(shape, dtype))
+    patch(threefry, "normal", lambda key, shape=(), dtype=jnp.float32: jnp.zeros(shape, dtype))
 
 
 #: The parts, in the order printed.
@@ -144,7 +144,7 @@ PARTS = {
                        "3 m ahead", _rider_look),
     "rider_room": Part("the rider's speed limits from the room ahead (behaviour._room_limits, per period) -> "
                        "none", _rider_room),
-    "torso_noise": Part("the torso noise's draws (jax.random.normal, per period) -> zeros", _torso_noise),
+    "torso_noise": Part("the torso noise's draws (threefry.normal, per period) -> zeros", _torso_noise),
 }
 
 

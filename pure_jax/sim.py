@@ -42,7 +42,7 @@ from typing import Any, NamedTuple
 import jax
 import jax.numpy as jnp
 
-from pure_jax import papf, reductions, shard
+from pure_jax import papf, reductions, shard, threefry
 from pure_jax.dynamics import Command
 from pure_jax.params import ControllerParams
 from pure_jax.rider import behaviour, mapping
@@ -599,7 +599,10 @@ def _scan_period(cfg: SimConfig, params, mode, temperature, profile, course, tes
     ``scan_every`` control ticks (contacts with the boxes within reach, :func:`_contact_boxes`)."""
     g = _geometry(course) if g is None else g
     pose = get_backend(cfg.backend).observe(s.phys)
-    key, k_noise, k_rider = jax.random.split(s.key, 3)
+    # (threefry: jax.random's split and normal draws, bit for bit, as one fused kernel each; the
+    # CPU's lowering runs the hash as a rolled loop of 5 kernels: the loop ran 0.96x to 0.97x the
+    # time, session 25)
+    key, k_noise, k_rider = threefry.split(s.key, 3)
     angles = world_scan.beam_angles(cfg.n_beams)[2]
     pose3 = jnp.concatenate([pose.pos, pose.yaw[None]])
     speed = jnp.sqrt(reductions.sum(pose.vel ** 2))
@@ -641,7 +644,7 @@ def _scan_period(cfg: SimConfig, params, mode, temperature, profile, course, tes
     # what they see at its start, and acts on the plan every tick
     rider, plan = behaviour.plan(profile, s.rider, pose, course, params.max_speed, tes)
     s = s._replace(rider=_tree_where(s.done, s.rider, rider))
-    draws = jax.random.normal(k_rider, (cfg.scan_every, 2), jnp.float32)
+    draws = threefry.normal(k_rider, (cfg.scan_every, 2), jnp.float32)
     tick = functools.partial(_control_tick, cfg, params, mode, temperature, profile, course, g, boxes, features,
                              tes, body, plan)
     ticks_before = s.acc.active_ticks

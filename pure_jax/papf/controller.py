@@ -167,9 +167,9 @@ class StripSplit(NamedTuple):
 class SplitFeatures(NamedTuple):
     """The per-scan part of the split exact strip sums (:func:`prepare_scan` with a split)."""
 
-    fb_r_pad: Array   # (ceil(Kx/8), 8) padded range of the far front/back beams (reductions.lanes: +inf pads)
-    fb_inv: Array     # (ceil(Kx/8), 8) their 1 / r_pad (0 pads)
-    fb_c: Array       # (ceil(Kx/8), 8) their c_fb (0 pads: no pad takes part)
+    fb_r_pad: Array   # (ceil(Kx/8), 8) padded range of the far front/back beams (reductions.lanes)
+    fb_inv: Array     # (ceil(Kx/8), 8) their 1 / r_pad
+    fb_c: Array       # (ceil(Kx/8), 8) their c_fb (0 in the pads: no pad takes part)
     lr_r_pad: Array   # (ceil(Ky/8), 8)
     lr_inv: Array     # (ceil(Ky/8), 8)
     lr_s: Array       # (ceil(Ky/8), 8) their s_lr
@@ -191,7 +191,31 @@ def strip_split(angles) -> StripSplit:
     return StripSplit(np.nonzero(fb_far)[0].astype(np.int32), np.nonzero(lr_far)[0].astype(np.int32), ~fb_far, ~lr_far)
 
 
-def _split_features(params, split: StripSplit, c, s, r_pad, inv_r_pad, c_fb, s_lr) -> SplitFeatures:
+def _far_lanes(params, ranges, c, s, idx, strip: str):
+    """One strip's far beams (``idx``) in rows of 8 lanes (reductions.lanes): their padded
+    range, its inverse and w (c in the front/back strip, s in the left/right one, else 0),
+    by prepare_scan's arithmetic on their raw ranges, gathered once (their c and s are
+    constants of the beam angles). The pads are beams that never take part (w = 0).
+
+    (Gathering prepare_scan's three per-beam arrays instead, each padded on its own, was
+    three gathers a strip that XLA fused with their whole computation over all beams: the loop
+    ran 0.99x the time this way on one core, identical, session 25.)"""
+    rg = reductions.lanes(ranges[idx], jnp.nan)[0]
+    cl = reductions.lanes(c[idx], 0.0)[0]
+    sl = reductions.lanes(s[idx], 0.0)[0]
+    valid = jnp.isfinite(rg)
+    r = jnp.where(valid, rg, NO_POINT)
+    rx = cl * r
+    ry = sl * r
+    r_pad = _pad(params, r, rx, ry, cl)
+    if strip == "fb":
+        w = jnp.where(valid & (jnp.abs(ry) <= FB_STRIP), cl, 0.0)
+    else:
+        w = jnp.where(valid & (jnp.abs(rx) <= LR_STRIP), sl, 0.0)
+    return r_pad, _safe_inv(r_pad), w
+
+
+def _split_features(params, split: StripSplit, ranges, c, s, r_pad, inv_r_pad, c_fb, s_lr) -> SplitFeatures:
     # The near beams' moments of each class (front/back by the sign of c, left/right by that
     # of s) as one product with a beam-by-class indicator: one pass over the beams. c and s
     # come from the beam angles alone, so under vmap the indicator is shared by the batch.
@@ -213,16 +237,11 @@ def _split_features(params, split: StripSplit, c, s, r_pad, inv_r_pad, c_fb, s_l
     else:   # known when tracing (a Python bool): the ticks trace one form of the sums
         ok = bool(np.all(SPLIT_RANGE - np.minimum(np.asarray(pad, np.float64), 0.0)
                          <= 0.5 * np.asarray(dtu, np.float64)))
-    # the far beams in rows of 8 lanes (padded with beams that never take part), for the
-    # ticks' sums (reductions.lane_sums)
-    far = lambda x, idx, fill: reductions.lanes(x[idx], fill)[0]
-    return SplitFeatures(
-        fb_r_pad=far(r_pad, split.fb_far, jnp.inf), fb_inv=far(inv_r_pad, split.fb_far, 0.0),
-        fb_c=far(c_fb, split.fb_far, 0.0),
-        lr_r_pad=far(r_pad, split.lr_far, jnp.inf), lr_inv=far(inv_r_pad, split.lr_far, 0.0),
-        lr_s=far(s_lr, split.lr_far, 0.0),
-        fb_pos=mx[:, 0], fb_neg=mx[:, 1], lr_pos=my[:, 0], lr_neg=my[:, 1],
-        floor=floor, ok=ok)
+    # the far beams in rows of 8 lanes, for the ticks' sums (reductions.lane_sums)
+    fb = _far_lanes(params, ranges, c, s, split.fb_far, "fb")
+    lr = _far_lanes(params, ranges, c, s, split.lr_far, "lr")
+    return SplitFeatures(fb_r_pad=fb[0], fb_inv=fb[1], fb_c=fb[2], lr_r_pad=lr[0], lr_inv=lr[1], lr_s=lr[2],
+                         fb_pos=mx[:, 0], fb_neg=mx[:, 1], lr_pos=my[:, 0], lr_neg=my[:, 1], floor=floor, ok=ok)
 
 
 def init_state() -> ControllerState:
@@ -373,7 +392,7 @@ def prepare_scan(params, ranges, angles, temperature=None, split: StripSplit | N
     if split is not None:
         if len(split.fb_near) != ranges.shape[-1]:
             raise ValueError(f"strip split for {len(split.fb_near)} beams given a scan of {ranges.shape[-1]}")
-        feat = feat._replace(split=_split_features(params, split, c, s, r_pad, inv_r_pad, c_fb, s_lr))
+        feat = feat._replace(split=_split_features(params, split, ranges, c, s, r_pad, inv_r_pad, c_fb, s_lr))
     static = _static_temperature(temperature)
     if temperature is None or (static is not None and static <= 0.0):
         return feat
