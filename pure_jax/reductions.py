@@ -109,6 +109,15 @@ def lane_sums(*xs):
     return _lane_sums(*xs)
 
 
+def lane_sum(rows):
+    """:func:`lane_sums` of one array. Its partner, the count of its NaNs, enters the result as
+    ``0 * count`` (finite, so the result is unchanged): else XLA drops the unused sum, and a
+    lone reduce of 4096 elements or more goes to YNNPACK, whose order of adds depends on the
+    batch (it did for the rider's speed limits at batch 840, session 25)."""
+    total, nans = lane_sums(rows, jnp.isnan(rows).astype(rows.dtype))
+    return total + 0.0 * nans
+
+
 @jax.custom_jvp
 def _lane_sums(*xs):
     zero = jnp.zeros((), xs[0].dtype)

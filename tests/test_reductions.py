@@ -105,3 +105,27 @@ def test_lane_sums_add_the_rows_then_the_lanes_pairwise():
     np.testing.assert_allclose(g, 2.0 * b[0], rtol=1e-6)
     t = jax.jvp(lambda r: reductions.lane_sums(r)[0], (b[0],), (jnp.ones_like(b[0]),))[1]
     assert float(t) == 24.0
+
+
+def _rows_then_lanes(x):
+    """numpy float32: each row of (rows, 8) added in order, then the 8 lanes in pairs."""
+    acc = np.zeros(x.shape[:-2] + x.shape[-1:], np.float32)
+    for r in range(x.shape[-2]):
+        acc = (acc + x[..., r, :]).astype(np.float32)
+    while acc.shape[-1] > 1:
+        acc = (acc[..., 0::2] + acc[..., 1::2]).astype(np.float32)
+    return acc[..., 0]
+
+
+def test_lane_sum_keeps_its_order_in_a_big_batch():
+    """reductions.lane_sum, one array's lane sum (the rider's speed limits): in a batch of 840
+    (17, 8) rows, past YNNPACK's 4096 elements, each trial's sum is the rows in order, then the
+    lanes in pairs, as a batch of two gives it. (lane_sums(x, partner)[0] alone lost its
+    unused partner in XLA and went to YNNPACK, whose order differed at batch 840, session 25.)"""
+    x = np.random.default_rng(1).uniform(size=(840, 17, 8)).astype(np.float32)
+    want = _rows_then_lanes(x)
+    big = np.asarray(jax.jit(jax.vmap(reductions.lane_sum))(jnp.asarray(x)))
+    two = np.asarray(jax.jit(jax.vmap(reductions.lane_sum))(jnp.asarray(x[:2])))
+    np.testing.assert_array_equal(big, want)
+    np.testing.assert_array_equal(two, want[:2])
+    assert not np.array_equal(want, x.sum((1, 2), dtype=np.float32))   # the order shows in these

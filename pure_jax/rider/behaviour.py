@@ -201,18 +201,24 @@ def _relu_s(x, scale=0.02):
 
 
 def softsat(x):
-    """Smooth saturation to (-1, 1): x / (1 + x^4)^(1/4), near-identity below ~0.5."""
+    """Smooth saturation to (-1, 1): x / (1 + x^4)^(1/4), near-identity below ~0.5.
+
+    The fourth root as two square roots: XLA:CPU computes ``power`` one element at a time
+    (about 9 ns each in the closed loop's tick, three times a tick), a square root as a vector
+    instruction; both are within an ulp or so of the root (session 25)."""
     x = jnp.clip(x, -1e3, 1e3)  # no overflow of x^4
-    return x / jnp.power(1.0 + x ** 4, 0.25)
+    return x / jnp.sqrt(jnp.sqrt(1.0 + x ** 4))
 
 
 def _softmin(v, tau):
-    # jax.nn.logsumexp's arithmetic (shift by the max, its gradient stopped), with the sum as
-    # reductions.sum: jnp.sum's YNNPACK reduce adds in an order that depends on the batch size
+    # jax.nn.logsumexp's arithmetic (shift by the max, its gradient stopped). The sum is over
+    # rows of 8 lanes (reductions.lane_sum): jnp.sum's YNNPACK reduce adds in an order that
+    # depends on the batch size, and XLA's own reduce along the 136 limits ran one element at
+    # a time (session 25)
     x = -v / tau
     m = jax.lax.stop_gradient(jnp.max(x))
     m = jnp.where(jnp.isfinite(m), m, 0.0)
-    return -tau * (m + jnp.log(reductions.sum(jnp.exp(x - m))))
+    return -tau * (m + jnp.log(reductions.lane_sum(reductions.lanes(jnp.exp(x - m), 0.0)[0])))
 
 
 def _rot(yaw, v):
