@@ -105,7 +105,8 @@ def lane_sums(*xs):
     """The sums of :func:`lanes`-shaped (rows, LANES) arrays, each to a scalar: over the rows
     first (one variadic reduce, a vector loop across the lanes), then across the lanes
     pairwise. The order of the adds is fixed by the shape alone, whatever the batch (a lone
-    ``jnp.sum`` goes to YNNPACK, which adds in an order that depends on the batch size)."""
+    ``jnp.sum`` goes to YNNPACK, which adds in an order that depends on the batch size), while
+    every result is used: XLA drops an unused one, and one array's sum is :func:`lane_sum`."""
     return _lane_sums(*xs)
 
 
