@@ -80,8 +80,9 @@ def loop_program(backend: str, batch: int, seconds: float, n_beams: int = 360):
 #: Timed calls of the closed loop after its first (compiling) one: the report gives the best.
 #: (One call read 3736 and then 3581 rider-s/s in session 23, the second after a change that
 #: ran the loop 0.87x the time in turns: one call meets a shared machine's slow spells. The
-#: other figures are bests of several calls too.)
-LOOP_TIMED_CALLS = 3
+#: other figures are bests of several calls too: the gradient's of 5. Session 25 took 5 here,
+#: after 3 in session 24: about a second more at batch 1024, 2 s.)
+LOOP_TIMED_CALLS = 5
 
 
 def closed_loop(backend: str, batch: int, seconds: float, n_beams: int = 360) -> dict:
