@@ -50,6 +50,10 @@ def test_the_loops_draws_under_vmap():
     ref = jax.vmap(lambda k: jax.random.normal(jax.random.split(k, 3)[2], (10, 2)))(keys)
     ours = jax.jit(jax.vmap(lambda k: threefry.normal(threefry.split(k, 3)[2], (10, 2))))(keys)
     np.testing.assert_array_equal(np.asarray(ours), np.asarray(ref))
+    typed = jax.random.split(jax.random.key(0), 257)   # the trials' keys are typed (optimise.trials)
+    ref_t = jax.vmap(lambda k: jax.random.normal(jax.random.split(k, 3)[2], (10, 2)))(typed)
+    ours_t = jax.jit(jax.vmap(lambda k: threefry.normal(threefry.split(k, 3)[2], (10, 2))))(typed)
+    np.testing.assert_array_equal(np.asarray(ours_t), np.asarray(ref_t))
     # and the draws are standard normal
     x = np.asarray(ours).ravel()
     assert abs(x.mean()) < 0.1 and abs(x.std() - 1.0) < 0.05
