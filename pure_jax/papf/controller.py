@@ -191,28 +191,47 @@ def strip_split(angles) -> StripSplit:
     return StripSplit(np.nonzero(fb_far)[0].astype(np.int32), np.nonzero(lr_far)[0].astype(np.int32), ~fb_far, ~lr_far)
 
 
+class _Beams(NamedTuple):
+    """Step 2-3's per-beam terms of raw ranges (:func:`_beams`)."""
+
+    valid: Array
+    r: Array
+    rx: Array
+    ry: Array
+    r_pad: Array
+    inv_r_pad: Array
+    fb_strip: Array
+    lr_strip: Array
+    c_fb: Array       # c in the front/back strip, else 0
+    s_lr: Array       # s in the left/right strip, else 0
+
+
+def _beams(params, ranges, c, s) -> _Beams:
+    """The exact per-beam arithmetic of :func:`prepare_scan` (steps 2-3) for raw ``ranges`` and
+    their beams' cos and sin, whatever the shape: all beams, or the far beams' lanes."""
+    valid = jnp.isfinite(ranges)
+    r = jnp.where(valid, ranges, NO_POINT)
+    rx = c * r
+    ry = s * r
+    r_pad = _pad(params, r, rx, ry, c)
+    fb_strip = valid & (jnp.abs(ry) <= FB_STRIP)
+    lr_strip = valid & (jnp.abs(rx) <= LR_STRIP)
+    return _Beams(valid, r, rx, ry, r_pad, _safe_inv(r_pad), fb_strip, lr_strip,
+                  jnp.where(fb_strip, c, 0.0), jnp.where(lr_strip, s, 0.0))
+
+
 def _far_lanes(params, ranges, c, s, idx, strip: str):
     """One strip's far beams (``idx``) in rows of 8 lanes (reductions.lanes): their padded
     range, its inverse and w (c in the front/back strip, s in the left/right one, else 0),
-    by prepare_scan's arithmetic on their raw ranges, gathered once (their c and s are
-    constants of the beam angles). The pads are beams that never take part (w = 0).
+    by :func:`_beams` on their raw ranges, gathered once (their c and s are constants of the
+    beam angles). The pads are beams that never take part (NaN ranges: w = 0).
 
     (Gathering prepare_scan's three per-beam arrays instead, each padded on its own, was
     three gathers a strip that XLA fused with their whole computation over all beams: the loop
     ran 0.99x the time this way on one core, identical, session 25.)"""
-    rg = reductions.lanes(ranges[idx], jnp.nan)[0]
-    cl = reductions.lanes(c[idx], 0.0)[0]
-    sl = reductions.lanes(s[idx], 0.0)[0]
-    valid = jnp.isfinite(rg)
-    r = jnp.where(valid, rg, NO_POINT)
-    rx = cl * r
-    ry = sl * r
-    r_pad = _pad(params, r, rx, ry, cl)
-    if strip == "fb":
-        w = jnp.where(valid & (jnp.abs(ry) <= FB_STRIP), cl, 0.0)
-    else:
-        w = jnp.where(valid & (jnp.abs(rx) <= LR_STRIP), sl, 0.0)
-    return r_pad, _safe_inv(r_pad), w
+    b = _beams(params, reductions.lanes(ranges[idx], jnp.nan)[0], reductions.lanes(c[idx], 0.0)[0],
+               reductions.lanes(s[idx], 0.0)[0])
+    return b.r_pad, b.inv_r_pad, b.c_fb if strip == "fb" else b.s_lr
 
 
 def _split_features(params, split: StripSplit, ranges, c, s, r_pad, inv_r_pad, c_fb, s_lr) -> SplitFeatures:
@@ -352,17 +371,8 @@ def prepare_scan(params, ranges, angles, temperature=None, split: StripSplit | N
     c = jnp.cos(angles)
     s = jnp.sin(angles)
 
-    valid = jnp.isfinite(ranges)
-    r = jnp.where(valid, ranges, NO_POINT)
-    rx = c * r
-    ry = s * r
-    r_pad = _pad(params, r, rx, ry, c)
-    inv_r_pad = _safe_inv(r_pad)
-    fb_strip = valid & (jnp.abs(ry) <= FB_STRIP)
-    lr_strip = valid & (jnp.abs(rx) <= LR_STRIP)
+    valid, r, rx, ry, r_pad, inv_r_pad, fb_strip, lr_strip, c_fb, s_lr = _beams(params, ranges, c, s)
     empty = jnp.all(jnp.isnan(ranges))
-    c_fb = jnp.where(fb_strip, c, 0.0)
-    s_lr = jnp.where(lr_strip, s, 0.0)
 
     # Spin samples: |ry| of beams with 0.1 < rx < 0.4 or -0.4 < rx < -0.1 and padded r < 7.
     lo, hi = SPIN_RX
