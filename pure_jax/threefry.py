@@ -15,6 +15,7 @@ tests/test_threefry.py holds both functions to ``jax.random`` on many keys.
 """
 from __future__ import annotations
 
+import functools
 import math
 
 import jax
@@ -78,14 +79,47 @@ def bits32(key, shape):
 
 
 def normal(key, shape, dtype=jnp.float32):
-    """``jax.random.normal(key, shape, float32)`` for one key."""
+    """``jax.random.normal(key, shape, float32)`` for one key.
+
+    Under ``vmap`` the draws are computed with the batch as their minor axis
+    (:func:`_normal_batched`): a loop's ``lax.scan`` over the leading axis of the draws then
+    reads them as they lie. Computed batch-major (JAX's ``vmap`` of the per-key code), XLA:CPU
+    ran the closed loop's (10, 2) draws a trial in rows of 20 with a key each, about 5x slower
+    (session 26)."""
     words, _ = _raw(key)
     if jnp.dtype(dtype) != jnp.float32 or words is None or words.ndim != 1:
         return jax.random.normal(key, shape, dtype)
+    return _normal_batched(tuple(int(d) for d in shape))(words)
+
+
+def _normal_words(words, shape):
+    """Normal draws of shape ``shape + (B,)`` for raw key words (B, 2): draw ``i`` of key ``b``
+    is ``jax.random.normal(key b, shape).ravel()[i]``."""
+    n = math.prod(shape)
+    ctr = jnp.arange(n, dtype=jnp.uint32)[:, None]
+    b1, b2 = hash2x32(words[None, :, 0], words[None, :, 1], jnp.zeros_like(ctr), ctr)
     # jax.random.uniform on [nextafter(-1, 0), 1): 23 random mantissa bits of a float in [1, 2)
     lo = np.nextafter(np.float32(-1.0), np.float32(0.0))
     hi = np.float32(1.0)
-    fbits = (bits32(key, shape) >> np.uint32(9)) | np.float32(1.0).view(np.uint32)
+    fbits = ((b1 ^ b2) >> np.uint32(9)) | np.float32(1.0).view(np.uint32)
     floats = jax.lax.bitcast_convert_type(fbits, jnp.float32) - np.float32(1.0)
     u = jnp.maximum(lo, floats * (hi - lo) + lo)
-    return np.float32(np.sqrt(2)) * jax.lax.erf_inv(u)
+    return (np.float32(np.sqrt(2)) * jax.lax.erf_inv(u)).reshape(shape + (words.shape[0],))
+
+
+@functools.lru_cache(maxsize=None)
+def _normal_batched(shape):
+    """:func:`normal` of raw key words (2,) of this static ``shape``, with its own batching rule:
+    a batch of keys draws in one array with the batch minor (:func:`_normal_words`), then moved
+    to the front, as ``vmap`` returns it (a scan over the draws' leading axis undoes the move)."""
+    @jax.custom_batching.custom_vmap
+    def draw(words):
+        return _normal_words(words[None], shape)[..., 0]
+
+    @draw.def_vmap
+    def _rule(axis_size, in_batched, words):
+        if not in_batched[0]:
+            return draw(words), False
+        return jnp.moveaxis(_normal_words(words, shape), -1, 0), True
+
+    return draw
