@@ -271,9 +271,14 @@ def scan_ordered(center, half, cos_yaw, sin_yaw, mask, pose, angles, more):
     nb = cb.shape[0]
     nc, body = _chunk_passes(dx, dy, cb, sb, ox, oy, half[:, 0], half[:, 1], sg(mask))
     done = lambda i: jnp.minimum(i * _CHUNK, nb)
-    i, ranges = jax.lax.while_loop(lambda c: (c[0] < nc) & more(c[1], done(c[0])),
-                                   lambda c: (c[0] + 1, body(c[0], c[1])),
-                                   (jnp.int32(0), jnp.full(dx.shape, MAX_RANGE, jnp.float32)))
+    go = lambda c: (c[0] < nc) & more(c[1], done(c[0]))
+    # the first chunk outside the loop (its test is the loop's first): the scan of no box
+    # (MAX_RANGE everywhere) is then a constant XLA folds into that chunk's pass, where as the
+    # loop's start it was written out, (batch, N) a period (1 % of the closed loop, session 26)
+    none = (jnp.int32(0), jnp.full(dx.shape, MAX_RANGE, jnp.float32))
+    first = go(none)
+    start = (jnp.where(first, 1, 0).astype(jnp.int32), jnp.where(first, body(0, none[1]), none[1]))
+    i, ranges = jax.lax.while_loop(go, lambda c: (c[0] + 1, body(c[0], c[1])), start)
     return ranges, done(i)
 
 
