@@ -89,7 +89,7 @@ def _slab(dx, dy, cb, sb, ox, oy, hx, hy, mask, miss=jnp.inf):
     the later entry, divided out once at the end.
     """
     lx = dx * cb + dy * sb
-    ly = -dx * sb + dy * cb
+    ly = dy * cb - dx * sb   # (as -dx * sb + dy * cb, XLA wrote -dx out for every period: session 26)
     sx = jnp.where(lx < 0, -1.0, 1.0)
     sy = jnp.where(ly < 0, -1.0, 1.0)
     ax = jnp.maximum(jnp.abs(lx), _TINY)   # a direction parallel to a slab: a tiny size, never 0
