@@ -73,9 +73,15 @@ def bits32(key, shape):
     words, _ = _raw(key)
     if words is None or words.ndim != 1:
         return jax.random.bits(key, shape, jnp.uint32)
-    n = math.prod(shape)
-    b1, b2 = hash2x32(words[0], words[1], jnp.zeros((n,), jnp.uint32), jnp.arange(n, dtype=jnp.uint32))
-    return (b1 ^ b2).reshape(shape)
+    return _bits_words(words[None], math.prod(shape))[:, 0].reshape(shape)
+
+
+def _bits_words(words, n: int):
+    """(n, B) uint32: 32-bit draws ``0 .. n-1`` of each of the raw key words (B, 2), the batch
+    minor: draw ``i`` of key ``b`` is the exclusive or of the hash of the counter ``(0, i)``."""
+    ctr = jnp.arange(n, dtype=jnp.uint32)[:, None]
+    b1, b2 = hash2x32(words[None, :, 0], words[None, :, 1], jnp.zeros_like(ctr), ctr)
+    return b1 ^ b2
 
 
 def normal(key, shape, dtype=jnp.float32):
@@ -95,13 +101,10 @@ def normal(key, shape, dtype=jnp.float32):
 def _normal_words(words, shape):
     """Normal draws of shape ``shape + (B,)`` for raw key words (B, 2): draw ``i`` of key ``b``
     is ``jax.random.normal(key b, shape).ravel()[i]``."""
-    n = math.prod(shape)
-    ctr = jnp.arange(n, dtype=jnp.uint32)[:, None]
-    b1, b2 = hash2x32(words[None, :, 0], words[None, :, 1], jnp.zeros_like(ctr), ctr)
     # jax.random.uniform on [nextafter(-1, 0), 1): 23 random mantissa bits of a float in [1, 2)
     lo = np.nextafter(np.float32(-1.0), np.float32(0.0))
     hi = np.float32(1.0)
-    fbits = ((b1 ^ b2) >> np.uint32(9)) | np.float32(1.0).view(np.uint32)
+    fbits = (_bits_words(words, math.prod(shape)) >> np.uint32(9)) | np.float32(1.0).view(np.uint32)
     floats = jax.lax.bitcast_convert_type(fbits, jnp.float32) - np.float32(1.0)
     u = jnp.maximum(lo, floats * (hi - lo) + lo)
     return (np.float32(np.sqrt(2)) * jax.lax.erf_inv(u)).reshape(shape + (words.shape[0],))

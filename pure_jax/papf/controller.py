@@ -372,12 +372,10 @@ def prepare_scan(params, ranges, angles, temperature=None, split: StripSplit | N
     s = jnp.sin(angles)
 
     valid, r, rx, ry, r_pad, inv_r_pad, fb_strip, lr_strip, c_fb, s_lr = _beams(params, ranges, c, s)
-    if ranges.shape[-1] % reductions.LANES == 0:   # the NaN count over rows of 8 lanes, XLA's own
-        # vector loop with the test fused in (jnp.all wrote the test out, (batch, N), for YNNPACK)
-        empty = reductions.lane_sum(jnp.isnan(ranges).astype(ranges.dtype).reshape(-1, reductions.LANES)) \
-            == ranges.shape[-1]
-    else:
-        empty = jnp.all(jnp.isnan(ranges))
+    # the NaN count over rows of 8 lanes (the pads count as NaN): XLA's own vector loop with the
+    # test fused in, where jnp.all wrote the test out, (batch, N), for YNNPACK (session 26)
+    nan_rows = reductions.lanes(jnp.isnan(ranges).astype(ranges.dtype), 1.0)[0]
+    empty = reductions.lane_sum(nan_rows) == nan_rows.size
 
     # Spin samples: |ry| of beams with 0.1 < rx < 0.4 or -0.4 < rx < -0.1 and padded r < 7.
     lo, hi = SPIN_RX
