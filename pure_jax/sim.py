@@ -294,8 +294,8 @@ class _Geo(NamedTuple):
     box_c: Any      # (B,) cos box_yaw
     box_s: Any      # (B,) sin box_yaw
     box_rho: Any    # (B,) half diagonal of each box (radius of its bounding circle)
-    route_a: Any    # (R-1, 2) segment starts
-    route_ab: Any   # (R-1, 2) segment vectors
+    route_a: Any    # (2, R-1) segment starts, x and y
+    route_ab: Any   # (2, R-1) segment vectors, x and y
     seg_len2: Any   # (R-1,)
     seg_len: Any    # (R-1,)
     cum: Any        # (R-1,) arc length at each segment start
@@ -311,15 +311,20 @@ def _geometry(course) -> _Geo:
     seg_len = jnp.sqrt(seg_len2)
     cum = jnp.concatenate([jnp.zeros(1), jnp.cumsum(seg_len * valid)])[:-1]
     half = course.box_half
-    return _Geo(jnp.cos(course.box_yaw), jnp.sin(course.box_yaw), jnp.sqrt(reductions.sum(half * half, -1)), a, ab,
+    return _Geo(jnp.cos(course.box_yaw), jnp.sin(course.box_yaw), jnp.sqrt(reductions.sum(half * half, -1)), a.T, ab.T,
                 seg_len2, seg_len, cum, valid, jnp.maximum(route_length(course), 1e-3))
 
 
 def _route_progress(g: _Geo, pos):
-    """:func:`route_progress` from the precomputed route geometry (the same arithmetic)."""
-    u = jnp.clip(reductions.sum((pos - g.route_a) * g.route_ab) / g.seg_len2, 0.0, 1.0)
-    closest = g.route_a + u[:, None] * g.route_ab
-    d2 = reductions.sum((pos - closest) ** 2)
+    """:func:`route_progress` from the precomputed route geometry, each sum of an x and a y term
+    written out: under ``vmap`` the sums over a minor axis of 2 were two reduces a tick, run
+    element by element (31 us a tick at batch 1024, against 10 us for this form, ``python -m
+    bench.profile --by kernel``, session 27; the loop's results were the same bit for bit).
+    Against :func:`route_progress` alone the figures agree to the last bit or so (XLA:CPU may
+    contract a product and the sum after it into one fused multiply-add in either form)."""
+    (ax, ay), (abx, aby) = g.route_a, g.route_ab
+    u = jnp.clip(((pos[0] - ax) * abx + (pos[1] - ay) * aby) / g.seg_len2, 0.0, 1.0)
+    d2 = (pos[0] - (ax + u * abx)) ** 2 + (pos[1] - (ay + u * aby)) ** 2
     d2 = jnp.where(g.valid, d2, jnp.inf)
     i = jnp.argmin(d2)
     return g.cum[i] + u[i] * g.seg_len[i]

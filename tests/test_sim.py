@@ -23,6 +23,30 @@ def test_route_progress_by_hand():
     assert float(sim.route_progress(c, jnp.array([1.0, -0.5]))) == pytest.approx(1.0, abs=1e-5)
 
 
+def test_loop_route_progress_is_route_progress():
+    """The loop's form (precomputed geometry, the x and y terms written out) gives
+    route_progress's figures to the last bit or so (XLA:CPU may contract a product and the
+    sum after it into one fused multiply-add in either form), on a study course's route and on
+    the hand-made one above (at its corner and on its repeated points); and a point's figure
+    is the same alone and in batches of any size (no lane of a vector loop rounds otherwise)."""
+    import jax
+    spec = world_course.load_course("zz_narrow")
+    c = world_course.to_course(spec, len(spec.boxes), 12)
+    courses = [c, c._replace(route=jnp.array([[0, 0], [2, 0], [2, 2]] + [[2, 2]] * 9, jnp.float32),
+                             route_len=jnp.int32(3))]
+    rng = np.random.default_rng(0)
+    for c in courses:
+        lo, hi = np.min(np.asarray(c.route), 0) - 1.0, np.max(np.asarray(c.route), 0) + 1.0
+        pts = jnp.asarray(np.concatenate([rng.uniform(lo, hi, (500, 2)), np.asarray(c.route)[:3]]).astype(np.float32))
+        g = sim._geometry(c)
+        loop = jax.jit(jax.vmap(lambda p: sim._route_progress(g, p)))
+        ref = np.asarray(jax.jit(jax.vmap(lambda p: sim.route_progress(c, p)))(pts))
+        got = np.asarray(loop(pts))
+        np.testing.assert_allclose(got, ref, rtol=3e-7, atol=1e-6)
+        for n in (1, 7, 37):
+            np.testing.assert_array_equal(np.asarray(loop(pts[:n])), got[:n])
+
+
 def test_command_conversion_by_hand():
     p = P.controller_params()
     m = p.max_speed / p.ball_radius  # 8.749 rad/s
