@@ -301,6 +301,7 @@ class _Geo(NamedTuple):
     cum: Any        # (R-1,) arc length at each segment start
     valid: Any      # (R-1,) bool
     route_len: Any  # () m, at least 1 mm
+    box_rows: Any   # (B, 7) each box's figures in a row (_box_rows): one gather takes a box
 
 
 def _geometry(course) -> _Geo:
@@ -311,8 +312,20 @@ def _geometry(course) -> _Geo:
     seg_len = jnp.sqrt(seg_len2)
     cum = jnp.concatenate([jnp.zeros(1), jnp.cumsum(seg_len * valid)])[:-1]
     half = course.box_half
-    return _Geo(jnp.cos(course.box_yaw), jnp.sin(course.box_yaw), jnp.sqrt(reductions.sum(half * half, -1)), a.T, ab.T,
-                seg_len2, seg_len, cum, valid, jnp.maximum(route_length(course), 1e-3))
+    c, s = jnp.cos(course.box_yaw), jnp.sin(course.box_yaw)
+    rows = jnp.concatenate([course.box_center, half, c[:, None], s[:, None],
+                            course.box_mask[:, None].astype(c.dtype)], axis=-1)
+    return _Geo(c, s, jnp.sqrt(reductions.sum(half * half, -1)), a.T, ab.T,
+                seg_len2, seg_len, cum, valid, jnp.maximum(route_length(course), 1e-3), rows)
+
+
+def _box_rows(g: _Geo, idx):
+    """The boxes at ``idx`` (k,) as the contacts take them (:class:`_Boxes`' fields: centre
+    (k, 2), half sizes (k, 2), cos and sin of the yaw (k,), mask (k,)), by one gather of their
+    rows of ``g.box_rows``: 124 us a period at batch 1024 against 270 us for five gathers of
+    the separate arrays (``python -m bench.profile --by kernel``, session 27)."""
+    rows = g.box_rows[idx]
+    return rows[:, 0:2], rows[:, 2:4], rows[:, 4], rows[:, 5], rows[:, 6] > 0.5
 
 
 def _route_progress(g: _Geo, pos):
@@ -622,7 +635,8 @@ def _scan_period(cfg: SimConfig, params, mode, temperature, profile, course, tes
     reads = (lambda r: world_scan.apply_noise(noise, r)) if noisy else (lambda r: r)
     if culled:
         idx, strip, near = _scan_boxes(cfg, params, g, course, pose3, speed)
-        scan_boxes = tuple(x[idx] for x in scan_boxes)
+        scan_boxes = tuple(x[idx] for x in scan_boxes)   # (gathered from _box_rows, the scan's
+        # chunks of boxes came out of it in five copies: the same time, session 27)
     if culled and _exact_loop(temperature):
         ranges, n_scanned = _scan_what_matters(cfg, params, scan_boxes, near[idx], jnp.sum(strip), pose3, angles, reads)
     else:
@@ -639,8 +653,7 @@ def _scan_period(cfg: SimConfig, params, mode, temperature, profile, course, tes
     if contacts_culled:
         cidx, contacts_exact = _contact_boxes(cfg, g, course, pose.pos, speed, lanes=_exact_loop(temperature))
         exact = exact & contacts_exact
-        boxes = _Boxes(course.box_center[cidx], course.box_half[cidx], g.box_c[cidx], g.box_s[cidx],
-                       course.box_mask[cidx])
+        boxes = _Boxes(*_box_rows(g, cidx))
         sub = s.coll._replace(**{f: getattr(s.coll, f)[cidx] for f in _PER_BOX})
     else:
         cidx, sub = None, None
