@@ -294,14 +294,13 @@ class _Geo(NamedTuple):
     box_c: Any      # (B,) cos box_yaw
     box_s: Any      # (B,) sin box_yaw
     box_rho: Any    # (B,) half diagonal of each box (radius of its bounding circle)
-    route_a: Any    # (2, R-1) segment starts, x and y
-    route_ab: Any   # (2, R-1) segment vectors, x and y
+    route_a: Any    # (R-1, 2) segment starts
+    route_ab: Any   # (R-1, 2) segment vectors
     seg_len2: Any   # (R-1,)
     seg_len: Any    # (R-1,)
     cum: Any        # (R-1,) arc length at each segment start
     valid: Any      # (R-1,) bool
     route_len: Any  # () m, at least 1 mm
-    box_rows: Any   # (B, 7) each box's figures in a row (_box_rows): one gather takes a box
 
 
 def _geometry(course) -> _Geo:
@@ -312,32 +311,15 @@ def _geometry(course) -> _Geo:
     seg_len = jnp.sqrt(seg_len2)
     cum = jnp.concatenate([jnp.zeros(1), jnp.cumsum(seg_len * valid)])[:-1]
     half = course.box_half
-    c, s = jnp.cos(course.box_yaw), jnp.sin(course.box_yaw)
-    rows = jnp.concatenate([course.box_center, half, c[:, None], s[:, None],
-                            course.box_mask[:, None].astype(c.dtype)], axis=-1)
-    return _Geo(c, s, jnp.sqrt(reductions.sum(half * half, -1)), a.T, ab.T,
-                seg_len2, seg_len, cum, valid, jnp.maximum(route_length(course), 1e-3), rows)
-
-
-def _box_rows(g: _Geo, idx):
-    """The boxes at ``idx`` (k,) as the contacts take them (:class:`_Boxes`' fields: centre
-    (k, 2), half sizes (k, 2), cos and sin of the yaw (k,), mask (k,)), by one gather of their
-    rows of ``g.box_rows``: 124 us a period at batch 1024 against 270 us for five gathers of
-    the separate arrays (``python -m bench.profile --by kernel``, session 27)."""
-    rows = g.box_rows[idx]
-    return rows[:, 0:2], rows[:, 2:4], rows[:, 4], rows[:, 5], rows[:, 6] > 0.5
+    return _Geo(jnp.cos(course.box_yaw), jnp.sin(course.box_yaw), jnp.sqrt(reductions.sum(half * half, -1)), a, ab,
+                seg_len2, seg_len, cum, valid, jnp.maximum(route_length(course), 1e-3))
 
 
 def _route_progress(g: _Geo, pos):
-    """:func:`route_progress` from the precomputed route geometry, each sum of an x and a y term
-    written out: under ``vmap`` the sums over a minor axis of 2 were two reduces a tick, run
-    element by element (31 us a tick at batch 1024, against 10 us for this form, ``python -m
-    bench.profile --by kernel``, session 27; the loop's results were the same bit for bit).
-    Against :func:`route_progress` alone the figures agree to the last bit or so (XLA:CPU may
-    contract a product and the sum after it into one fused multiply-add in either form)."""
-    (ax, ay), (abx, aby) = g.route_a, g.route_ab
-    u = jnp.clip(((pos[0] - ax) * abx + (pos[1] - ay) * aby) / g.seg_len2, 0.0, 1.0)
-    d2 = (pos[0] - (ax + u * abx)) ** 2 + (pos[1] - (ay + u * aby)) ** 2
+    """:func:`route_progress` from the precomputed route geometry (the same arithmetic)."""
+    u = jnp.clip(reductions.sum((pos - g.route_a) * g.route_ab) / g.seg_len2, 0.0, 1.0)
+    closest = g.route_a + u[:, None] * g.route_ab
+    d2 = reductions.sum((pos - closest) ** 2)
     d2 = jnp.where(g.valid, d2, jnp.inf)
     i = jnp.argmin(d2)
     return g.cum[i] + u[i] * g.seg_len[i]
@@ -635,8 +617,7 @@ def _scan_period(cfg: SimConfig, params, mode, temperature, profile, course, tes
     reads = (lambda r: world_scan.apply_noise(noise, r)) if noisy else (lambda r: r)
     if culled:
         idx, strip, near = _scan_boxes(cfg, params, g, course, pose3, speed)
-        scan_boxes = tuple(x[idx] for x in scan_boxes)   # (gathered from _box_rows, the scan's
-        # chunks of boxes came out of it in five copies: the same time, session 27)
+        scan_boxes = tuple(x[idx] for x in scan_boxes)
     if culled and _exact_loop(temperature):
         ranges, n_scanned = _scan_what_matters(cfg, params, scan_boxes, near[idx], jnp.sum(strip), pose3, angles, reads)
     else:
@@ -653,7 +634,8 @@ def _scan_period(cfg: SimConfig, params, mode, temperature, profile, course, tes
     if contacts_culled:
         cidx, contacts_exact = _contact_boxes(cfg, g, course, pose.pos, speed, lanes=_exact_loop(temperature))
         exact = exact & contacts_exact
-        boxes = _Boxes(*_box_rows(g, cidx))
+        boxes = _Boxes(course.box_center[cidx], course.box_half[cidx], g.box_c[cidx], g.box_s[cidx],
+                       course.box_mask[cidx])
         sub = s.coll._replace(**{f: getattr(s.coll, f)[cidx] for f in _PER_BOX})
     else:
         cidx, sub = None, None
