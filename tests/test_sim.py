@@ -1,5 +1,6 @@
 """The closed loop (pure_jax.sim): conversions and accounting worked by hand, and
 properties of the loop that follow from the spec (mode 0 passes the rider's command)."""
+import jax
 import jax.numpy as jnp
 import numpy as np
 import pytest
@@ -30,7 +31,6 @@ def test_loop_route_progress_is_route_progress():
     after it into one fused multiply-add, and does so differently in different programs
     (session 27: the x and y terms written out gave 2 % of points another last bit). And a
     point's figure is the same alone and in batches of any size."""
-    import jax
     spec = world_course.load_course("zz_narrow")
     c = world_course.to_course(spec, len(spec.boxes), 12)
     courses = [c, c._replace(route=jnp.array([[0, 0], [2, 0], [2, 2]] + [[2, 2]] * 9, jnp.float32),
