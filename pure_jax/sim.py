@@ -172,19 +172,9 @@ def route_length(course) -> jax.Array:
 
 
 def route_progress(course, pos) -> jax.Array:
-    """Arc length of the projection of ``pos`` onto the route polyline (nearest segment)."""
-    a, b = course.route[:-1], course.route[1:]
-    ab = b - a
-    seg_len2 = reductions.sum(ab * ab, axis=-1) + 1e-9
-    u = jnp.clip(reductions.sum((pos - a) * ab, axis=-1) / seg_len2, 0.0, 1.0)
-    closest = a + u[:, None] * ab
-    d2 = reductions.sum((pos - closest) ** 2, axis=-1)
-    valid = jnp.arange(ab.shape[0]) < course.route_len - 1
-    d2 = jnp.where(valid, d2, jnp.inf)
-    seg_len = jnp.sqrt(seg_len2)
-    cum = jnp.concatenate([jnp.zeros(1), jnp.cumsum(seg_len * valid)])[:-1]
-    i = jnp.argmin(d2)
-    return cum[i] + u[i] * seg_len[i]
+    """Arc length of the projection of ``pos`` onto the route polyline (nearest segment): the
+    loop's :func:`_route_progress` of the course's :func:`_geometry`."""
+    return _route_progress(_geometry(course), pos)
 
 
 def _float():
@@ -316,7 +306,7 @@ def _geometry(course) -> _Geo:
 
 
 def _route_progress(g: _Geo, pos):
-    """:func:`route_progress` from the precomputed route geometry (the same arithmetic)."""
+    """:func:`route_progress` from the route geometry a rollout computes once (:func:`_geometry`)."""
     u = jnp.clip(reductions.sum((pos - g.route_a) * g.route_ab) / g.seg_len2, 0.0, 1.0)
     closest = g.route_a + u[:, None] * g.route_ab
     d2 = reductions.sum((pos - closest) ** 2)

@@ -25,12 +25,12 @@ def test_route_progress_by_hand():
 
 
 def test_loop_route_progress_is_route_progress():
-    """The loop's form (the route's geometry computed once per rollout) gives route_progress's
-    figures, on a study course's route and on the hand-made one above (at its corner and on
-    its repeated points), to the last bit or so: XLA:CPU may contract a product and the sum
-    after it into one fused multiply-add, and does so differently in different programs
-    (session 27: the x and y terms written out gave 2 % of points another last bit). And a
-    point's figure is the same alone and in batches of any size."""
+    """The loop's form (the route's geometry computed once per rollout, outside the program
+    that reads it) gives route_progress's figures, on a study course's route and on the
+    hand-made one above (at its corner and on its repeated points), to the last bit or so:
+    XLA:CPU may contract a product and the sum after it into one fused multiply-add, and does
+    so differently in different programs (session 27). And a point's figure is the same alone
+    and in batches of any size."""
     spec = world_course.load_course("zz_narrow")
     c = world_course.to_course(spec, len(spec.boxes), 12)
     courses = [c, c._replace(route=jnp.array([[0, 0], [2, 0], [2, 2]] + [[2, 2]] * 9, jnp.float32),

@@ -32,6 +32,7 @@ from typing import NamedTuple
 import jax
 import jax.numpy as jnp
 
+from pure_jax import reductions
 from pure_jax.dynamics import lqr, plane
 from pure_jax.dynamics import robot as _robot
 from pure_jax.dynamics.api import Backend, Command, Observation, latch, rot2
@@ -85,7 +86,7 @@ def _planes_trig_angles(ang):
     """cos and sin of the planes' angles ``ang`` (6, B) (theta, theta + alpha, alpha of each
     plane), the batch padded to whole 8-lane vectors: ((2, 3, B), (2, 3, B))."""
     n = ang.shape[-1]
-    pad = (-n) % 8
+    pad = (-n) % reductions.LANES
     ang = jnp.pad(ang, ((0, 0), (0, pad)))
     planes = lambda v: jnp.stack([v[0:2], v[2:4], v[4:6]], axis=1)[..., :n]
     return planes(jnp.cos(ang)), planes(jnp.sin(ang))
