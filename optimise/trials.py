@@ -45,24 +45,28 @@ def take(tree, idx):
     return jax.tree_util.tree_map(lambda x: jnp.asarray(x)[idx], tree)
 
 
-def trial_keys(seed: int, table: TrialTable) -> jax.Array:
-    base = jax.random.key(seed)
+def trial_keys(seed: int, table: TrialTable, base: jax.Array | None = None) -> jax.Array:
+    """One key per trial, ``fold_in`` of (rider, course, trial) into ``base`` (default
+    ``key(seed)``): never of the mode or the parameters, so every mode and parameter set
+    meets the same noise on the same trial (common random numbers)."""
+    base = jax.random.key(seed) if base is None else base
     fold = jax.vmap(lambda r, c, k: jax.random.fold_in(jax.random.fold_in(jax.random.fold_in(base, r), c), k))
     return fold(jnp.asarray(table.rider), jnp.asarray(table.course), jnp.asarray(table.trial))
 
 
 def run_trials(cfg: sim.SimConfig, params: ControllerParams, profiles, courses, table: TrialTable, seed: int,
-               chunk: int = 256, desc: str = "trials", progress: bool = True) -> dict[str, np.ndarray]:
+               chunk: int = 256, desc: str = "trials", progress: bool = True,
+               keys: jax.Array | None = None) -> dict[str, np.ndarray]:
     """Runs every trial of ``table``; returns TrialResult fields as numpy arrays (one entry per trial).
 
     The batch is split over all local devices (:func:`pure_jax.sim.batched_rollout`), and
     between processes when ``jax.distributed`` is running; every process returns the whole
     result, bit-identical on 1 or N devices and processes. ``chunk`` is the number of trials
     *per device* in one call, so each device's program has the same shape whatever the
-    device count.
+    device count. ``keys`` (one per trial) replaces the keys of ``trial_keys(seed, table)``.
     """
     n_all = len(table.rider)
-    keys_all = trial_keys(seed, table)
+    keys_all = trial_keys(seed, table) if keys is None else keys
     mine = shard.process_slice(n_all)
     idx_mine = np.arange(n_all)[mine]
     n = len(idx_mine)
