@@ -89,17 +89,32 @@ def _add_study(sub):
 
 def _add_tune(sub):
     p = sub.add_parser("tune", help="tune the shared controller per user group or per rider",
-                       description="Tunes the controller's parameters on simulated trials and writes DIR/G.yaml "
-                                   "(loadable by the node) and DIR/G.json (provenance).")
+                       description="Tunes the controller's parameters on simulated training trials, chooses what to "
+                                   "export on validation trials, and reports it against the node's defaults on test "
+                                   "trials (disjoint riders, courses and noise; paired, with 95 %% intervals). Writes "
+                                   "DIR/G.yaml (loadable by the node), DIR/G.json (provenance), DIR/G_report.md and "
+                                   "figures.")
     p.add_argument("--group", choices=("abu", "mwcu", "all"), default="all", help="user group (default all)")
     p.add_argument("--out", required=True, help="output directory")
     p.add_argument("--method", choices=("grad", "es", "both"), default="both",
-                   help="gradient (optax, smooth loop), evolution strategy (evosax CMA-ES, exact loop), or both (default): the better on a fixed monitor batch is exported")
+                   help="gradient (optax, smooth loop), evolution strategy (evosax CMA-ES, exact loop), or both "
+                        "(default); validation chooses what is exported")
     p.add_argument("--params", nargs="+", metavar="NAME", help="which live parameters to tune (default eta zeta epsilon FB_coef LR_coef)")
-    p.add_argument("--steps", type=int, help="optimiser steps (default depends on --quick)")
-    p.add_argument("--quick", action="store_true", help="a small, fast run (for a smoke test)")
-    p.add_argument("--riders-file", help="rider CSV (formats.md)")
-    p.add_argument("--per-rider", action="store_true", help="with --riders-file: one parameter file per rider id")
+    p.add_argument("--fix", nargs="+", metavar="NAME=VALUE", help="hold live parameters at these values (within the "
+                   "node's ranges), e.g. --fix max_speed=0.8 zeta=1.0; a fixed name is not tuned, and every trial "
+                   "(the defaults' and no shared control's too) runs with it")
+    p.add_argument("--bounds", nargs="+", metavar="NAME=LO:HI", help="narrow a tuned parameter's range (inside the "
+                   "node's), e.g. --bounds eta=3:7")
+    p.add_argument("--steps", type=int, help="optimiser steps (default depends on --quick and --budget)")
+    p.add_argument("--budget", type=float, metavar="MINUTES", help="scale the job's sizes (steps, validation and test "
+                   "trials) to about this wall time on 2 CPU cores (default 10)")
+    p.add_argument("--quick", action="store_true", help="a small, fast run (a smoke test: its figures mean little)")
+    p.add_argument("--riders-file", help="rider CSV (formats.md); its riders are split into training, validation and "
+                   "test folds")
+    p.add_argument("--per-rider", action="store_true", help="with --riders-file: one parameter file per rider id "
+                   "(that rider's test trials are on test courses with noise never used in training)")
+    p.add_argument("--check-mjx", type=int, default=0, metavar="N", help="also run N test trials of the defaults and "
+                   "the exported file on the MJX backend and report them beside the reduced model's")
     p.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
     p.add_argument("--resume", action="store_true", help="resume from the checkpoint in --out")
     p.add_argument("--weights", metavar="NAME=V,...",
