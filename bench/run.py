@@ -308,11 +308,9 @@ def tuner_step_ratio(rounds: int = 5) -> dict:
     user's tuning run pays per gradient. Timed in turns, each one's best of ``rounds``."""
     from optimise import objective, tune
     from pure_jax import params as P
-    from pure_jax.rider import profile as rider_profile
     cfg = tune.TuneConfig()
     names, base = P.DEFAULT_TUNED, P.defaults()
-    profiles = rider_profile.sample_population(jax.random.fold_in(jax.random.key(0), 1), "all", cfg.riders)
-    problem = tune.Problem(cfg, profiles, names, base, objective.GROUP_WEIGHTS["all"], 0)
+    problem = tune.Problem(cfg, tune.group_sets(cfg, "all", 0), names, base, objective.GROUP_WEIGHTS["all"], 0)
     z = np.asarray(tune.from_values(P.complete(base), names))
     temperature = cfg.temperature0
     n = len(problem.step_table(0).rider)

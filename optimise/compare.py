@@ -105,7 +105,9 @@ def claims(comparison: Mapping, base: str, other: str, metrics=("Ci", "Tc", "int
     control (either file) collides more than no shared control beyond its interval."""
     lines = []
     key = "vs_" + base
-    for block, entry in comparison.items():
+    order = [POOLED] + [b for b in comparison if b != POOLED] if POOLED in comparison else list(comparison)
+    for block in order:
+        entry = comparison[block]
         for metric in metrics:
             ch = entry[key][other][metric]
             v = verdict(ch["change"], metric)

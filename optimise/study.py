@@ -16,7 +16,7 @@ import jax
 import jax.numpy as jnp
 import numpy as np
 
-from optimise import trials
+from optimise import compare, trials
 from pure_jax import params as P
 from pure_jax import sim
 from pure_jax.rider import profile as rider_profile
@@ -55,7 +55,12 @@ def run_study(values, seed=0, n_per_group=10, backend="reduced", progress=True):
     res = trials.run_trials(cfg, P.controller_params(values), profiles, courses, table, seed, desc="study",
                             progress=progress)
     group_of = np.array([rider_profile.GROUPS.index(g) for g in groups])[table.rider]
-    by = lambda m: trials.summarise_by_rider(res, table.rider, m)
+
+    def by(m):
+        """The paper's mean (SE) over riders, and every mean's 95 % interval (cluster
+        bootstrap over riders) under "intervals"."""
+        return dict(trials.summarise_by_rider(res, table.rider, m),
+                    intervals=compare.figures(res, table.rider, m, seed))
     study = {
         "overall": {label: by(table.mode == mode) for label, mode in MODES.items()},
         "courses": {code: {label: by((table.course == i) & (table.mode == mode)) for label, mode in MODES.items()}
@@ -96,12 +101,20 @@ def format_table(study) -> str:
         lines.append(" | ".join([f"{key + ' sim':>17s}"] + [f"{s:>17s}" for s in sim_cells]))
         lines.append(" | ".join([f"{key + ' paper':>17s}"] + [f"{s:>17s}" for s in paper]))
     lines.append("")
-    lines.append("per course and mode (simulated): Ci no S-C -> S-C, Tc no S-C -> S-C")
+    lines.append("per course and mode (simulated, mean per trial [95 % interval over riders]): "
+                 "Ci no S-C -> S-C, Tc no S-C -> S-C")
+    iv = lambda m, k, fmt: (f"{m['intervals'][k]['mean']:{fmt}} [{_end(m['intervals'][k]['low'], fmt)}, "
+                            f"{_end(m['intervals'][k]['high'], fmt)}]") if m["intervals"][k]["mean"] is not None else "n/a"
     for code in COURSE_CODES:
         c = study["courses"][code]
-        lines.append(f"  {code}: Ci {c['no_sc']['Ci']:.2f} -> {c['sc']['Ci']:.2f}   Tc {c['no_sc']['Tc']:.1f} -> "
-                     f"{c['sc']['Tc']:.1f} s   completed {c['no_sc']['completed']:.2f} -> {c['sc']['completed']:.2f}")
+        lines.append(f"  {code}: Ci {iv(c['no_sc'], 'Ci', '.2f')} -> {iv(c['sc'], 'Ci', '.2f')}   Tc "
+                     f"{iv(c['no_sc'], 'Tc', '.1f')} -> {iv(c['sc'], 'Tc', '.1f')} s   completed "
+                     f"{c['no_sc']['completed']:.2f} -> {c['sc']['completed']:.2f}")
     return "\n".join(lines)
+
+
+def _end(x, fmt: str) -> str:
+    return "n/a" if x is None else f"{x:{fmt}}"
 
 
 def trials_csv(res, table, ids, groups) -> str:

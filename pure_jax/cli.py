@@ -66,6 +66,11 @@ def _add_evaluate(sub):
                        description="Simulated trials of riders on courses, with and without shared control; "
                                    "JSON with the means per trial of Ci, Tc, Ct, Cm, failures, completed, per course.")
     p.add_argument("--params", help="parameter YAML (default: the node's defaults)")
+    p.add_argument("--compare", nargs=2, metavar=("A.yaml", "B.yaml"),
+                   help="score two parameter files on the same riders, courses and noise (and no shared control "
+                        "beside them); the JSON gives B's paired change against A with 95 %% intervals")
+    p.add_argument("--trials-csv", metavar="OUT.csv", help="also write one row per trial (rider, group, course, "
+                   "trial, mode, params, Ci, Ct, Cm, Tc, completed, failure, fell, diverged, intrusiveness)")
     p.add_argument("--course", action="append", default=[], help="course YAML or built-in name (repeatable; default: the study's four)")
     _add_riders_args(p)
     p.add_argument("--trials", type=int, default=3, help="trials per rider and course (default 3)")

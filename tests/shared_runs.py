@@ -13,7 +13,7 @@ import functools
 import jax
 import jax.numpy as jnp
 
-from optimise import objective, trials, tune
+from optimise import objective, sets, trials, tune
 from pure_jax import params as P
 from pure_jax import sim
 from pure_jax.rider import profile as rider_profile
@@ -45,10 +45,12 @@ def two_course_results() -> dict:
 def tiny_problem() -> tune.Problem:
     """A tuning job small enough for a test: 3 manual wheelchair users, one of the two courses a
     step (3 trials), :data:`LOOP`'s horizon, 2 steps of 4 candidates."""
-    cfg = dataclasses.replace(tune.TuneConfig.quick(), steps=2, riders=3, train_courses=TWO_COURSES,
-                              courses_per_step=1, max_seconds=LOOP.max_seconds, popsize=4, eval_every=1)
+    cfg = dataclasses.replace(tune.TuneConfig.quick(), steps=2, riders_per_step=3, courses_per_step=1,
+                              min_step_trials=3, max_seconds=LOOP.max_seconds, popsize=4, eval_every=1)
     profiles = rider_profile.sample_population(jax.random.key(1), "mwcu", 3)
-    return tune.Problem(cfg, profiles, NAMES, P.defaults(), objective.GROUP_WEIGHTS["mwcu"], seed=3)
+    specs = tuple(world_course.load_course(n) for n in TWO_COURSES)
+    train = sets.TrialSet(sets.TRAIN, ("m0", "m1", "m2"), profiles, specs, TWO_COURSES, 1, sets.TRAIN, seed=3)
+    return tune.Problem(cfg, {sets.TRAIN: train}, NAMES, P.defaults(), objective.GROUP_WEIGHTS["mwcu"], seed=3)
 
 
 def tiny_population():

@@ -154,3 +154,82 @@ def test_weights_override_the_groups_defaults_by_name():
     assert (w.time, w.ci) == (2.5, 3.0)
     assert w._replace(time=base.time, ci=base.ci) == base
     assert objective.parse_weights("", base) == base
+
+
+@pytest.mark.parametrize("argv, words", [
+    (["--fix", "eta"], "--fix: eta: expected NAME=VALUE"),
+    (["--fix", "eta=99"], "eta"),
+    (["--fix", "eta=5", "--params", "eta"], "--fix: eta: is also tuned"),
+    (["--bounds", "eta=1:30"], "--bounds: eta: [1, 30] leaves the node's range"),
+    (["--bounds", "eta=4:3"], "--bounds: eta: expected LO < HI"),
+    (["--bounds", "max_speed=0.5:0.9"], "--bounds: max_speed: is not a tuned parameter"),
+    (["--budget", "0"], "--budget: must be a positive number of minutes"),
+    (["--riders-file", "SMALL"], "cannot be split into 3 folds"),
+])
+def test_bad_tuning_flags_are_refused_in_one_line(tmp_path, capsys, argv, words):
+    small = tmp_path / "small.csv"
+    small.write_text("id,group,weight_kg,height_m,rom_frontal_deg,rom_sagittal_deg,rom_transverse_deg,"
+                     "moment_frontal_Nm,moment_sagittal_Nm\n"
+                     + "".join(f"r{i},abu,60,1.7,60,55,90,100,110\n" for i in range(5)))
+    argv = [str(small) if a == "SMALL" else a for a in argv]
+    out = tmp_path / "out"
+    assert cli(["tune", "--out", str(out), "--quick", *argv]) == 2
+    err = capsys.readouterr().err.strip()
+    assert words in err and len(err.splitlines()) == 1 and "Traceback" not in err
+    assert not out.exists() or os.listdir(out) == []
+
+
+def test_bounds_and_fixed_values_hold_the_space():
+    sp = tune.space(("eta", "zeta"), tune.parse_bounds(["eta=3:4"]))
+    for z in (-50.0, 0.0, 50.0):
+        v = np.asarray(tune.to_values(jnp.full(2, z), sp))
+        assert 3.0 <= v[0] <= 4.0 and P.LIVE_PARAMS["zeta"].lo <= v[1] <= P.LIVE_PARAMS["zeta"].hi
+    # d value / d z against a central difference of to_values
+    z = np.array([0.3, -1.2])
+    h = 1e-3
+    fd = (np.asarray(tune.to_values(jnp.asarray(z + h), sp), np.float64)
+          - np.asarray(tune.to_values(jnp.asarray(z - h), sp), np.float64)) / (2 * h)
+    np.testing.assert_allclose(tune.dvalues_dz(z, sp), fd, rtol=2e-3)
+    assert tune.parse_fix(["max_speed=0.8"]) == {"max_speed": 0.8}
+
+
+def _validation(best_change):
+    lo, hi = best_change
+    iv = lambda m, l, h: {"mean": m, "low": l, "high": h, "n_trials": 1000, "n_riders": 125}
+    return {"defaults": {"objective": iv(3.0, 2.8, 3.2)},
+            "grad": {"objective": iv(2.9, 2.7, 3.1), "objective_change": {"change": iv(-0.1, -0.3, 0.1)}},
+            "es": {"objective": iv(2.5, 2.3, 2.7), "objective_change": {"change": iv((lo + hi) / 2, lo, hi)}}}
+
+
+def test_the_defaults_are_exported_unless_validation_shows_a_gain_beyond_its_interval():
+    assert tune.choose(_validation((-0.8, -0.2)), ["defaults", "grad", "es"])[0] == "es"
+    chosen, why = tune.choose(_validation((-0.8, 0.05)), ["defaults", "grad", "es"])
+    assert chosen == "defaults" and "no candidate beats the defaults" in why
+
+
+def test_nonfinite_fitness_is_ranked_last_and_counted():
+    fit, bad = tune.rank_last(np.array([2.0, np.nan, 1.0, np.inf]))
+    assert bad == 2 and np.all(np.isfinite(fit))
+    assert list(np.argsort(fit))[:2] == [2, 0] and min(fit[1], fit[3]) > 2.0
+
+
+def test_a_gradient_with_a_nonfinite_entry_is_not_stepped_on(tmp_path, monkeypatch):
+    problem = shared_runs.tiny_problem()
+    calls = {"n": 0}
+
+    def fake(z, step, temperature):
+        calls["n"] += 1
+        g = np.full(len(NAMES), 0.5)
+        if step == 0:
+            g[2] = np.nan
+        return 1.0, g, 1.0, 0.0
+
+    monkeypatch.setattr(problem, "smooth_value_and_grad", fake)
+    state = tune.run_method(problem, "grad", str(tmp_path), "mwcu", resume=False, progress=False)
+    h = state["history"]
+    assert h[0]["skipped"] and h[0]["nonfinite"] == 1 and "skipped" not in h[1]
+    assert state["nonfinite"] == 1 and state["skipped"] == 1
+    z0 = tune.from_values(P.defaults(), NAMES)
+    assert h[0]["values"] == {n: pytest.approx(float(v), rel=1e-6)
+                              for n, v in zip(NAMES, np.asarray(tune.to_values(jnp.asarray(z0), NAMES)))}
+    assert np.all(np.asarray(state["z"]) < z0)    # the second step moved against the positive gradient
