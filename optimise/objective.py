@@ -38,26 +38,15 @@ class Weights(NamedTuple):
 
 
 #: Per-group defaults. Manual wheelchair users asked for responsiveness (half chose no
-#: shared control on the easier course): more weight on time and intrusion. Able-bodied
+#: shared control on the easier course): a slightly larger oscillation weight. Able-bodied
 #: riders preferred safety (haptic plus alarm): collisions dominate.
 #: The time weight prices a 5 % slowdown (against the same trial without shared control)
-#: at 0.15 to 0.35 Ci, and a trial that never finishes at 3 to 7 touches: a rider who
+#: at 0.15 to 0.25 Ci, and a trial that never finishes at 3 to 5 touches: a rider who
 #: cannot finish is not safe, but a field that trades a touch for a few percent of time
 #: is what riders accepted in the study (shared control cut Ci by more than half at
-#: equal Tc). Heavier time weights (10 to 20, session 1) made the tuner buy speed with
-#: collisions: with the node's defaults shared control is already ~10 % slower than
-#: none in simulation, so every term of the optimum pointed at a weaker field.
-#: Session 4 (README, "Tuning"): on the session 3 model, abu at time 3 tuned a field
-#: 13 % slower than the defaults on the held-out set (time 5: 4 % faster, Ci -37 %), and
-#: mwcu's intrusion 0.8 / effort 0.6 tuned a weak front field (FB_coef 0.1) that cut
-#: held-out Ci by only 25 % (intrusion and effort 0.3: -42 % at Tc -8 %). mWCUs keep the
-#: larger time weight: responsiveness is what they asked for.
-#: Session 5 (README, "Tuning"), on the session 5 rider (shared control now costs less
-#: time at the defaults): mwcu at time 7 tuned a weak field (eta 2.9, FB_coef 0.11) 10 %
-#: faster than the defaults that cut held-out Ci by only 19 % (time 5: -38 % at -7 %);
-#: all at time 5 / intrusion 0.5 cut it by 16 %, at time 3 by 23 %, at time 3 with
-#: intrusion and effort 0.3 by 32 % (Tc +1.5 %). Every group now weighs intrusion and
-#: effort 0.3; mWCUs keep a slightly larger oscillation weight.
+#: equal Tc). The weights are a statement of what each group asked for, not a fit: every
+#: run records them in its provenance, ``--weights`` changes them, and the validation set
+#: (never the test set) decides between the files they produce.
 GROUP_WEIGHTS = {
     "abu": Weights(ci=1.0, time=5.0, intrusion=0.3, oscillation=0.02, effort=0.3),
     "mwcu": Weights(ci=1.0, time=5.0, intrusion=0.3, oscillation=0.03, effort=0.3),

@@ -145,9 +145,62 @@ def paired_difference(a: np.ndarray, b: np.ndarray, clusters: np.ndarray, mask: 
     return Interval(*d, n, riders), Interval(*r, n, riders)
 
 
-def cvar(per_rider: np.ndarray, worst: float = 0.2) -> float:
+#: The risk-averse objective's tail: the worst fifth of riders.
+CVAR_TAIL = 0.2
+
+
+def cvar_weights(per_rider: np.ndarray, worst: float = CVAR_TAIL) -> np.ndarray:
+    """Weights over riders (summing to 1) that pick the worst ``worst`` fraction (at least
+    one rider; higher is worse): ``weights @ per_rider`` is the conditional value at risk,
+    and the same weights give its (sub)gradient from per-rider gradients."""
+    v = np.asarray(per_rider, np.float64)
+    k = max(1, int(np.ceil(worst * len(v))))
+    w = np.zeros(len(v))
+    w[np.argsort(-v, kind="stable")[:k]] = 1.0 / k
+    return w
+
+
+def cvar(per_rider: np.ndarray, worst: float = CVAR_TAIL) -> float:
     """Mean over the worst ``worst`` fraction of riders (at least one) of a per-rider figure
     (higher is worse): the conditional value at risk of the rider distribution."""
-    v = np.sort(np.asarray(per_rider, np.float64))[::-1]
-    k = max(1, int(np.ceil(worst * len(v))))
-    return float(np.mean(v[:k]))
+    return float(cvar_weights(per_rider, worst) @ np.asarray(per_rider, np.float64))
+
+
+def per_rider_means(x: np.ndarray, clusters: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(the riders in order, each rider's mean of ``x`` over their finite trials), ``x`` of
+    shape (n,) or (n, k)."""
+    x = np.asarray(x, np.float64)
+    x2 = x.reshape(len(x), -1)
+    ok = np.isfinite(x2)
+    ids = np.unique(np.asarray(clusters))
+    pos = np.searchsorted(ids, clusters)
+    s = np.zeros((len(ids), x2.shape[1]))
+    c = np.zeros((len(ids), x2.shape[1]))
+    np.add.at(s, pos, np.where(ok, x2, 0.0))
+    np.add.at(c, pos, ok.astype(float))
+    with np.errstate(invalid="ignore"):
+        m = s / c
+    return ids, m.reshape((len(ids),) + x.shape[1:])
+
+
+def paired_cvar(a: np.ndarray, b: np.ndarray, clusters: np.ndarray, worst: float = CVAR_TAIL,
+                n_boot: int = N_BOOT, level: float = LEVEL, seed: int = 0) -> tuple[Interval, Interval]:
+    """(CVaR of b's per-rider means, CVaR(b) - CVaR(a)) with intervals: riders drawn with
+    replacement, the same draws for both, each replicate's CVaR over its drawn riders."""
+    _, ma = per_rider_means(a, clusters)
+    _, mb = per_rider_means(b, clusters)
+    keep = np.isfinite(ma) & np.isfinite(mb)
+    ma, mb = ma[keep], mb[keep]
+    n = len(ma)
+    if n == 0:
+        nan = float("nan")
+        return Interval(nan, nan, nan, 0, 0), Interval(nan, nan, nan, 0, 0)
+    k = max(1, int(np.ceil(worst * n)))
+    draws = np.random.default_rng(seed).integers(0, n, size=(n_boot, n))
+    top = lambda v: -np.sort(-v, axis=-1)[..., :k].mean(-1)
+    rb, ra = top(mb[draws]), top(ma[draws])
+    alpha = (1.0 - level) / 2.0
+    q = lambda r: np.quantile(r, [alpha, 1 - alpha]) if n > 1 else (np.nan, np.nan)
+    n_trials = int(np.isin(np.asarray(clusters), np.unique(np.asarray(clusters))[keep]).sum())
+    vb, db = cvar(mb, worst), cvar(mb, worst) - cvar(ma, worst)
+    return Interval(vb, *q(rb), n_trials, n), Interval(db, *q(rb - ra), n_trials, n)

@@ -267,6 +267,9 @@ def describe_sets(job_sets: dict[str, sets.TrialSet], cfg: TuneConfig) -> dict:
 
 
 MONITOR = -1  # the step index that names the monitor subset (of the validation set)
+#: What the optimisers minimise over riders: the mean objective per trial, or (risk-averse)
+#: the mean over the worst fifth of riders of each rider's mean objective (CVaR, stats.cvar).
+RISKS = ("mean", "cvar")
 
 
 class Problem:
@@ -277,8 +280,10 @@ class Problem:
     trials each as make ``min_step_trials``, trial indices fresh with k."""
 
     def __init__(self, cfg: TuneConfig, job_sets: dict[str, sets.TrialSet], names, base, weights: objective.Weights,
-                 seed: int, bounds: dict | None = None):
-        self.cfg, self.w, self.seed = cfg, weights, seed
+                 seed: int, bounds: dict | None = None, risk: str = "mean"):
+        if risk not in RISKS:
+            raise ValueError(f"risk must be one of {RISKS}, got {risk!r}")
+        self.cfg, self.w, self.seed, self.risk = cfg, weights, seed, risk
         self.space = space(names, bounds)
         self.names = self.space.names
         self.base = dict(base)
@@ -335,15 +340,29 @@ class Problem:
         return self._refs[step]
 
     # -- objectives --------------------------------------------------------------------
-    def smooth_value_and_grad(self, z, step: int, temperature: float):
+    def smooth_value_and_grad(self, z, step: int, temperature: float, reverse: bool = False):
         """(smooth objective, its gradient in z, exact objective of the same rollouts, mean Ci)
         on the step's trials. Each process runs its share of them, each local device its share
         of that (:func:`pure_jax.shard.over_devices`); every trial's terms are gathered and
-        added up in trial order, so the figures do not depend on the device or process count."""
+        added up in trial order, so the figures do not depend on the device or process count.
+        ``reverse``: the gradient by reverse mode (``jax.grad`` through the fixed-length loop,
+        each scan period rematerialised) instead of forward mode: the same derivative."""
         table = self._smooth_table(step, temperature)
-        run = lambda zz, t, *a: _smooth_vg(self.smooth_cfg, self.space, _freeze(self.base), self.w, zz, *a, t)
+        fn = _smooth_vg_reverse if reverse else _smooth_vg
+        run = lambda zz, t, *a: fn(self.smooth_cfg, self.space, _freeze(self.base), self.w, zz, *a, t)
         total, valid, jac, total_exact, ci = self._trial_parts(
             run, (jnp.asarray(z), jnp.float32(temperature)), step, table, (0, 0, (0, len(self.names)), 0, 0))
+        if self.risk == "cvar":
+            if reverse:
+                raise ValueError("the risk-averse objective needs every trial's gradient row: forward mode")
+            riders = self.step_table(step).rider
+            ok = valid > 0
+            _, m = stats.per_rider_means(np.where(ok, total, np.nan), riders)
+            _, mj = stats.per_rider_means(np.where(ok[:, None], jac, np.nan), riders)
+            _, me = stats.per_rider_means(np.where(ok, total_exact, np.nan), riders)
+            wts = stats.cvar_weights(np.nan_to_num(m, nan=-np.inf))
+            return float(wts @ np.nan_to_num(m)), wts @ np.nan_to_num(mj), stats.cvar(np.nan_to_num(me, nan=-np.inf)), \
+                float(ci.mean())
         den = max(float(valid.sum()), 1.0)
         return float(total.sum()) / den, jac.sum(0) / den, float(total_exact.sum()) / den, float(ci.mean())
 
@@ -368,6 +387,9 @@ class Problem:
         n_pop = int(np.shape(zs)[0])
         run = lambda zz, *a: _exact_population(self.sim_cfg, self.space, _freeze(self.base), self.w, zz, *a)
         total, valid, ci = self._trial_parts(run, (jnp.asarray(zs),), step, table, ((0, n_pop),) * 3)
+        if self.risk == "cvar":
+            _, m = stats.per_rider_means(np.where(valid > 0, total, np.nan), self.step_table(step).rider)
+            return np.array([stats.cvar(np.nan_to_num(m[:, p], nan=-np.inf)) for p in range(n_pop)]), ci.mean(0)
         return total.sum(0) / np.maximum(valid.sum(0), 1.0), ci.mean(0)
 
     def _trial_parts(self, run, shared, step: int, table, empty_shapes):
@@ -419,6 +441,22 @@ def _smooth_vg_impl(sim_cfg, names, base, w, z, prof, courses, keys, ref, temper
     return total, valid, jac, total_exact, ci
 
 
+def _smooth_vg_reverse_impl(sim_cfg, names, base, w, z, prof, courses, keys, ref, temperature):
+    """:func:`_smooth_vg_impl` by reverse mode: the gradient of the trials' sum (1, d) in place
+    of every trial's row (the host adds the rows up either way). The loop runs its full length
+    (a while loop has no reverse derivative), each scan period rematerialised."""
+    cfg = dataclasses.replace(sim_cfg, early_exit=False, remat=True)
+
+    def f(zz):
+        res = _sc_results(cfg, names, base, zz, prof, courses, keys, temperature)
+        valid = 1.0 - res["diverged"]
+        total, valid = objective.per_trial(objective.smooth_terms(res, ref, w, cfg.max_seconds), w, valid)
+        total_exact, _ = objective.per_trial(objective.exact_terms(res, ref), w, valid)
+        return jnp.sum(total), (total, valid, total_exact, res["Ci"])
+    g, (total, valid, total_exact, ci) = jax.grad(f, has_aux=True)(z)
+    return total, valid, g[None], total_exact, ci
+
+
 def _smooth_value_impl(sim_cfg, names, base, w, z, prof, courses, keys, ref, temperature):
     """:func:`_smooth_vg_impl`'s smooth objective alone, without its gradient: (weighted smooth
     sum (n,), valid (n,)). What one evaluation of the gradient steps' objective costs
@@ -432,6 +470,7 @@ _smooth_value = shard.jit(_smooth_value_impl, static_argnums=(0, 1, 2, 3))
 
 # (the compile options depend on the backend: shard.jit asks for them at the first call)
 _smooth_vg = shard.jit(_smooth_vg_impl, static_argnums=(0, 1, 2, 3), compiler_options=sim.gradient_compiler_options)
+_smooth_vg_reverse = shard.jit(_smooth_vg_reverse_impl, static_argnums=(0, 1, 2, 3))
 
 
 def _exact_population_impl(sim_cfg, names, base, w, zs, prof, courses, keys, ref):
@@ -498,12 +537,19 @@ def validate_candidates(problem: Problem, candidates: dict[str, dict], progress:
     j = {lab: per_trial_objective(results[lab], results["no_sc"], table, problem.w) for lab in candidates}
     out = {}
     for lab in candidates:
-        entry = {"objective": stats.mean(j[lab], clusters).to_json(),
-                 "Ci": stats.mean(results[lab]["Ci"], clusters, np.asarray(results[lab]["diverged"]) <= 0).to_json()}
-        if lab != "defaults":
-            d, r = stats.paired_difference(j["defaults"], j[lab], clusters)
-            entry["objective_change"] = {"change": d.to_json(), "relative": r.to_json()}
+        entry = {"Ci": stats.mean(results[lab]["Ci"], clusters, np.asarray(results[lab]["diverged"]) <= 0).to_json()}
+        if problem.risk == "cvar":   # the worst fifth of riders' mean objective, paired by rider
+            value, change = stats.paired_cvar(j["defaults"], j[lab], clusters)
+            entry["objective"] = value.to_json()
+            if lab != "defaults":
+                entry["objective_change"] = {"change": change.to_json()}
+        else:
+            entry["objective"] = stats.mean(j[lab], clusters).to_json()
+            if lab != "defaults":
+                d, r = stats.paired_difference(j["defaults"], j[lab], clusters)
+                entry["objective_change"] = {"change": d.to_json(), "relative": r.to_json()}
         out[lab] = entry
+    out["objective"] = "CVaR (worst 20 % of riders)" if problem.risk == "cvar" else "mean per trial"
     out["no_sc_Ci"] = stats.mean(results["no_sc"]["Ci"], clusters, np.asarray(results["no_sc"]["diverged"]) <= 0).to_json()
     out["trials_per_candidate"] = int(len(table.rider))
     return out
@@ -853,7 +899,7 @@ def _cell(iv, k: float = 1.0, fmt: str = ".2f") -> str:
 def tune_one(stem: str, group: str, job_sets: dict, args, cfg: TuneConfig, names, out_dir, base: dict,
              bounds: dict, progress=True, folds_note: str | None = None) -> dict:
     weights = objective.parse_weights(getattr(args, "weights", None) or "", objective.GROUP_WEIGHTS[group])
-    problem = Problem(cfg, job_sets, names, base, weights, args.seed, bounds)
+    problem = Problem(cfg, job_sets, names, base, weights, args.seed, bounds, getattr(args, "risk", "mean"))
     methods = ("grad", "es") if args.method == "both" else (args.method,)
     t0 = time.perf_counter()
     monitor = monitor_scorer(problem)
@@ -876,7 +922,7 @@ def tune_one(stem: str, group: str, job_sets: dict, args, cfg: TuneConfig, names
         "group": group, "rider": stem if stem != group else None, "method": chosen, "why": why,
         "methods_run": list(methods), "tuned_names": list(names), "fixed": getattr(args, "_fixed", {}),
         "bounds": {n: [lo, hi] for n, lo, hi in zip(problem.space.names, problem.space.lo, problem.space.hi)},
-        "seed": args.seed, "objective": objective.__doc__.strip().splitlines()[0],
+        "seed": args.seed, "objective": objective.__doc__.strip().splitlines()[0], "risk": problem.risk,
         "weights": weights._asdict(), "config": dataclasses.asdict(cfg), "software": f"pure-jax {__version__}",
         "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
         "defaults": {n: P.complete(problem.base)[n] for n in names}, "exported": {n: tuned[n] for n in names},
@@ -976,4 +1022,70 @@ def main(args) -> int:
     tune_one(args.group, args.group, group_sets(cfg, args.group, args.seed), args, cfg, names, args.out, base, bounds)
     if _writer():
         print(f"wrote {os.path.join(args.out, args.group + '.yaml')}, .json, _report.md and figures")
+    return 0
+
+
+# -- `pure-jax objective`: the tuner's own objective, for a user to inspect -----------------
+def objective_main(args) -> int:
+    """The tuner's objective (its trials, horizon, precision and weights) at each parameter
+    file; with ``--grad`` its gradient in the node's units."""
+    from pure_jax.fileio import write_json
+
+    files = list(args.params)
+    values = [P.complete(P.load_params(f)) for f in files]
+    cfg = TuneConfig.quick() if args.quick else TuneConfig()
+    temperature = float(args.temperature)
+    if not (math.isfinite(temperature) and temperature >= 0):
+        raise InputError("--temperature", "", f"must be a finite number >= 0, got {args.temperature}")
+    if args.grad and temperature <= 0:
+        raise InputError("--grad", "", "the gradient is the smooth objective's: give --temperature T > 0 "
+                                      "(the tuner's schedule runs 0.05 -> 0.005)")
+    if args.reverse and not args.grad:
+        raise InputError("--reverse", "", "needs --grad")
+    if args.batch == sets.VALIDATION and (args.grad or temperature > 0):
+        raise InputError("--batch", "validation", "the tuner scores validation with the exact objective alone: "
+                                                  "use --temperature 0 without --grad")
+    weights = objective.parse_weights(args.weights or "", objective.GROUP_WEIGHTS[args.group])
+    names = P.DEFAULT_TUNED
+    problem = Problem(cfg, group_sets(cfg, args.group, args.seed), names, P.defaults(), weights, args.seed)
+    zs = np.stack([from_values(v, problem.space) for v in values])
+    out = {"group": args.group, "batch": args.batch, "params_files": files, "temperature": temperature,
+           "weights": weights._asdict(), "seed": args.seed}
+    if args.batch == sets.VALIDATION:
+        vset = problem.sets[sets.VALIDATION]
+        labelled = {f"file{i}": v for i, v in enumerate(values)}
+        results, table = run_set(vset, labelled, "validation", progress=True, no_sc_values=problem.base)
+        js = [per_trial_objective(results[k], results["no_sc"], table, weights) for k in labelled]
+        clusters = vset.clusters(table)
+        out.update(values=[float(np.nanmean(j)) for j in js],
+                   intervals=[stats.mean(j, clusters).to_json() for j in js], trials=int(len(table.rider)),
+                   horizon_s=EVAL_CFG.max_seconds, nonfinite=int(sum((~np.isfinite(j)).sum() for j in js)))
+    elif temperature == 0:
+        fit, ci = problem.exact_population(jnp.asarray(zs), 0)
+        out.update(values=[float(f) for f in fit], Ci=[float(c) for c in ci], trials=problem.step_size,
+                   horizon_s=cfg.max_seconds, nonfinite=int((~np.isfinite(fit)).sum()))
+    else:
+        vals, grads, exact, bad = [], [], [], 0
+        for z in zs:
+            if args.grad:
+                v, g, e, _ = problem.smooth_value_and_grad(z, 0, temperature, reverse=args.reverse)
+                g_node = np.asarray(g, np.float64) / dvalues_dz(z, problem.space)
+                bad += int((~np.isfinite(g_node)).sum()) + int(not np.isfinite(v))
+                grads.append({n: float(x) for n, x in zip(names, g_node)})
+                exact.append(float(e))
+            else:
+                v = problem.smooth_value(z, 0, temperature)
+                bad += int(not np.isfinite(v))
+            vals.append(float(v))
+        out.update(values=vals, trials=problem.step_size, horizon_s=cfg.max_seconds, nonfinite=bad)
+        if args.grad:
+            out.update(grad=grads, exact_values=exact, mode="reverse" if args.reverse else "forward")
+    write_json(args.json, out)
+    for i, f in enumerate(files):
+        line = f"{f}: objective {out['values'][i]:.5g}"
+        if "grad" in out:
+            line += "  d/d: " + ", ".join(f"{n} {out['grad'][i][n]:+.4g}" for n in names)
+        print(line)
+    print(f"{out['trials']} trials ({args.batch}, {out['horizon_s']:g} s, temperature {temperature:g}); "
+          f"non-finite: {out['nonfinite']}; wrote {args.json}")
     return 0

@@ -118,6 +118,9 @@ def _add_tune(sub):
                    "test folds")
     p.add_argument("--per-rider", action="store_true", help="with --riders-file: one parameter file per rider id "
                    "(that rider's test trials are on test courses with noise never used in training)")
+    p.add_argument("--risk", choices=("mean", "cvar"), default="mean", help="what is minimised over riders: the mean "
+                   "objective (default), or cvar: the mean over the worst 20 %% of riders of each rider's mean "
+                   "objective (risk-averse; validation chooses by the same)")
     p.add_argument("--check-mjx", type=int, default=0, metavar="N", help="also run N test trials of the defaults and "
                    "the exported file on the MJX backend and report them beside the reduced model's")
     p.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
@@ -126,6 +129,26 @@ def _add_tune(sub):
                    help="objective weights over the group's defaults, e.g. time=3,ci=2 (names: ci time intrusion "
                         "oscillation effort ci_per_penetration; optimise/objective.py)")
     p.set_defaults(handler="optimise.tune:main")
+
+
+def _add_objective(sub):
+    p = sub.add_parser("objective", help="the tuner's own objective (and its gradient) at parameter files",
+                       description="Evaluates the objective pure-jax tune optimises, on the tuner's own trials, "
+                                   "horizon, precision and weights, at each parameter file (one batch); with --grad "
+                                   "its gradient with respect to each tuned parameter, in the node's units.")
+    p.add_argument("--group", choices=("abu", "mwcu", "all"), default="all", help="user group (default all)")
+    p.add_argument("--params", nargs="+", required=True, metavar="P.yaml", help="parameter files (missing names: defaults)")
+    p.add_argument("--temperature", type=float, default=0.0, help="0 (default): the exact objective (CMA-ES's); > 0: "
+                   "the smooth objective at that temperature (the gradient method's: 0.05 -> 0.005)")
+    p.add_argument("--grad", action="store_true", help="also the gradient (needs --temperature > 0)")
+    p.add_argument("--reverse", action="store_true", help="with --grad: by reverse mode instead of forward mode")
+    p.add_argument("--batch", choices=("train", "validation"), default="train",
+                   help="the tuner's first training batch (default) or its validation set (exact objective only)")
+    p.add_argument("--quick", action="store_true", help="the sizes of pure-jax tune --quick")
+    p.add_argument("--weights", metavar="NAME=V,...", help="objective weights over the group's defaults")
+    p.add_argument("--seed", type=int, default=0, help="the tuning job's seed (default 0)")
+    p.add_argument("--json", required=True, help="output JSON: values, grad, temperature, trials, nonfinite")
+    p.set_defaults(handler="optimise.tune:objective_main")
 
 
 def _add_bench(sub):
@@ -166,7 +189,7 @@ def build_parser() -> argparse.ArgumentParser:
     scale.add_argument("--num-processes", type=int, default=1, help="number of processes in a multi-host run")
     scale.add_argument("--process-id", type=int, default=0, help="this process's id in a multi-host run")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
-    for add in (_add_tune, _add_evaluate, _add_study, _add_replay, _add_scan, _add_courses, _add_step_response, _add_bench):
+    for add in (_add_tune, _add_objective, _add_evaluate, _add_study, _add_replay, _add_scan, _add_courses, _add_step_response, _add_bench):
         add(sub)
     return parser
 

@@ -152,3 +152,17 @@ def test_paired_tc_uses_trials_both_finished_and_drops_diverged():
     assert p["Tc"]["change"]["mean"] == pytest.approx(1.5)       # trials 0 and 1 only
     assert p["Tc"]["change"]["n_trials"] == 2
     assert p["Ci"]["change"]["mean"] == pytest.approx(-1.0) and p["Ci"]["change"]["n_trials"] == 3
+
+
+def test_paired_cvar_is_the_worst_fifths_mean_and_its_change():
+    rng = np.random.default_rng(9)
+    rider = np.repeat(np.arange(50), 2)
+    a = rng.gamma(2.0, 1.0, 100)
+    b = a * 0.5
+    per_a = np.array([a[rider == r].mean() for r in range(50)])
+    value, change = stats.paired_cvar(a, b, rider)
+    assert value.mean == pytest.approx(np.sort(per_a)[-10:].mean() * 0.5)
+    assert change.mean == pytest.approx(-0.5 * np.sort(per_a)[-10:].mean())
+    assert change.below_zero() and value.n_riders == 50
+    w = stats.cvar_weights(per_a)
+    assert w.sum() == pytest.approx(1.0) and np.count_nonzero(w) == 10
