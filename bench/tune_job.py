@@ -62,13 +62,28 @@ def tune_job(group: str = "all") -> dict:
         r = run_measured(cmd, stdout=sys.stderr, stderr=sys.stderr)
         exported = os.path.join(out, f"{group}.yaml")
         values = P.load_params(exported) if r["returncode"] == 0 and os.path.exists(exported) else None
+        prov_path = os.path.join(out, f"{group}.json")
+        prov = None
+        if values is not None and os.path.exists(prov_path):
+            with open(prov_path) as f:
+                prov = json.load(f)
     peak = r["peak_rss_bytes"]
     tuned = None if values is None else {k: values[k] for k in P.DEFAULT_TUNED}
     return {"command": f"pure-jax tune --group {group} --out DIR", **r,
             "peak_rss_gb": None if peak is None else peak / 1e9,
             "within_wall_limit": r["returncode"] == 0 and r["wall_s"] <= WALL_LIMIT_S,
             "within_memory_limit": None if peak is None else peak < MEMORY_LIMIT_BYTES,
-            "exported": tuned}
+            "exported": tuned, **({} if prov is None else job_figures(prov))}
+
+
+def job_figures(prov: dict) -> dict:
+    """What the job put behind its figures, and its test-set claim (from its provenance)."""
+    pooled = prov["test"]["blocks"]["pooled"]["vs_defaults"]["tuned"]
+    return {"method": prov["method"], "trials_per_objective_value": prov["sets"]["train"]["trials_per_step"],
+            "validation_trials_per_candidate": prov["validation"]["trials_per_candidate"],
+            "test_trials_per_set": prov["test"]["trials_per_set"],
+            "test_Ci_change": pooled["Ci"]["change"], "test_Ci_relative": pooled["Ci"]["relative"],
+            "test_Tc_relative": pooled["Tc"]["relative"]}
 
 
 def main(argv=None) -> int:

@@ -876,6 +876,16 @@ def write_report(path: str, stem: str, prov: dict, figures: Sequence[str]) -> No
         L.append(f"| {name} | {s['riders']} | {', '.join(s['courses'])} | {s['trials']} | {s['noise_stream']} |")
     if prov.get("folds"):
         L += ["", prov["folds"]]
+    if prov.get("pareto"):
+        L += ["", f"## Ci / Tc front ({len(prov['pareto']['front'])} files, chosen on validation)", "",
+              "| file | time weight | validation Ci | validation Tc change | test Ci change | test Tc change |",
+              "| --- | --- | --- | --- | --- | --- |"]
+        for j, e in enumerate(prov["pareto"]["front"]):
+            L.append(f"| {stem}_pareto_{j}.yaml | {e['time_weight']:.3g} | {_cell(e['validation']['Ci'])} | "
+                     f"{_cell(e['validation']['Tc_relative'], 100, '+.1f')} % | "
+                     f"{_cell(e['test']['Ci_change']['change'], fmt='+.2f')} | "
+                     f"{_cell(e['test']['Tc_change']['relative'], 100, '+.1f')} % |")
+        L += ["", f"![{stem}_pareto.png]({stem}_pareto.png)"]
     if prov.get("check_mjx"):
         m = prov["check_mjx"]
         L += ["", f"## MJX check ({m['trials']} test trials, both backends)", ""]
@@ -894,6 +904,111 @@ def _cell(iv, k: float = 1.0, fmt: str = ".2f") -> str:
     lo = "n/a" if iv["low"] is None else f"{k * iv['low']:{fmt}}"
     hi = "n/a" if iv["high"] is None else f"{k * iv['high']:{fmt}}"
     return f"{k * iv['mean']:{fmt}} [{lo}, {hi}]"
+
+
+def pareto_weights(w: objective.Weights, k: int) -> list[objective.Weights]:
+    """``k`` objective weightings along the Ci / Tc trade-off: the time weight from a quarter
+    to four times the group's (geometric), everything else as the group's."""
+    if k == 1:
+        return [w]
+    return [w._replace(time=float(w.time * 4.0 ** (2 * i / (k - 1) - 1))) for i in range(k)]
+
+
+def nondominated(points: Sequence[tuple[float, float]]) -> list[int]:
+    """Indices of the points (both coordinates lower is better) that no other point beats in
+    both, in order of the first coordinate."""
+    keep = []
+    for i, (a, b) in enumerate(points):
+        if not any((c <= a and d <= b) and (c < a or d < b) for j, (c, d) in enumerate(points) if j != i):
+            keep.append(i)
+    return sorted(keep, key=lambda i: points[i][0])
+
+
+def pareto_front(problem: Problem, k: int, out_dir: str, stem: str, args, progress: bool = True) -> dict:
+    """``k`` CMA-ES runs along :func:`pareto_weights`, their results scored on the validation
+    set (mean Ci and the paired relative change of Tc against the defaults), the front drawn
+    from those validation figures, each front file's test figures beside it; writes
+    ``STEM_pareto_I.yaml`` for each front file and ``STEM_pareto.png``."""
+    runs = []
+    for i, w in enumerate(pareto_weights(problem.w, k)):
+        p = Problem(problem.cfg, problem.sets, problem.names, problem.base, w, problem.seed,
+                    dict(zip(problem.space.names, zip(problem.space.lo, problem.space.hi))), problem.risk)
+        st = run_method(p, "es", out_dir, f"{stem}.pareto{i}", args.resume, progress)
+        runs.append((w, export_values(st["z"], p.space, p.base)))
+    vset = problem.sets[sets.VALIDATION]
+    labelled = {"defaults": problem.base, **{f"w{i}": v for i, (_, v) in enumerate(runs)}}
+    vres, vtable = run_set(vset, labelled, "pareto validation", progress and _writer(), no_sc_values=problem.base)
+    vcl = vset.clusters(vtable)
+    figs = {}
+    for lab in labelled:
+        f = compare.figures(vres[lab], vcl)
+        tc = compare.paired(vres["defaults"], vres[lab], vcl)["Tc"]["relative"]
+        figs[lab] = {"Ci": f["Ci"], "Tc_relative": tc}
+    pts = [(figs[f"w{i}"]["Ci"]["mean"], figs[f"w{i}"]["Tc_relative"]["mean"] or 0.0) for i in range(len(runs))]
+    front = nondominated(pts)
+    tset = problem.sets[sets.TEST]
+    front_files = {f"front{j}": runs[i][1] for j, i in enumerate(front)}
+    tres, ttable = run_set(tset, {"defaults": problem.base, **front_files}, "pareto test", progress and _writer(),
+                           no_sc_values=problem.base)
+    tcl = tset.clusters(ttable)
+    out = {"weights": [w._asdict() for w, _ in runs], "validation": figs, "front": []}
+    for j, i in enumerate(front):
+        lab = f"front{j}"
+        pair = compare.paired(tres["defaults"], tres[lab], tcl)
+        entry = {"run": i, "time_weight": runs[i][0].time, "values": {n: runs[i][1][n] for n in problem.names},
+                 "validation": figs[f"w{i}"], "test": {"Ci": compare.figures(tres[lab], tcl)["Ci"],
+                                                       "Ci_change": pair["Ci"], "Tc_change": pair["Tc"]}}
+        out["front"].append(entry)
+        if _writer():
+            r = pair["Ci"]["relative"]
+            t = pair["Tc"]["relative"]
+            header = [f"pure-jax Pareto file {j} of {len(front)} · {stem} · time weight {runs[i][0].time:.3g}",
+                      f"test set vs defaults: Ci {_pct(r)}, Tc {_pct(t)} (95 % intervals)"]
+            P.write_params(os.path.join(out_dir, f"{stem}_pareto_{j}.yaml"),
+                           {**getattr(args, "_fixed", {}), **entry["values"]}, None, header)
+    if _writer():
+        pareto_figure(out, figs, os.path.join(out_dir, f"{stem}_pareto.png"), stem)
+    return out
+
+
+def _pct(iv: dict) -> str:
+    if iv["mean"] is None:
+        return "n/a"
+    e = lambda x: "n/a" if x is None else f"{100 * x:+.1f}"
+    return f"{100 * iv['mean']:+.1f} [{e(iv['low'])}, {e(iv['high'])}] %"
+
+
+def pareto_figure(front: dict, figs: dict, path: str, stem: str) -> None:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from pure_jax.fileio import atomic_path
+    fig, ax = plt.subplots(figsize=(6.4, 4.4))
+    def dot(f, **kw):
+        ci, tc = f["Ci"], f["Tc_relative"]
+        x, y = 100 * (tc["mean"] or 0.0), ci["mean"]
+        xe = [[100 * ((tc["mean"] or 0) - (tc["low"] if tc["low"] is not None else tc["mean"] or 0))],
+              [100 * ((tc["high"] if tc["high"] is not None else tc["mean"] or 0) - (tc["mean"] or 0))]]
+        ye = [[y - (ci["low"] if ci["low"] is not None else y)], [(ci["high"] if ci["high"] is not None else y) - y]]
+        ax.errorbar([x], [y], xerr=xe, yerr=ye, capsize=3, **kw)
+    for lab, f in figs.items():
+        if lab != "defaults":
+            dot(f, fmt="o", color="lightgray")
+    for e in front["front"]:
+        dot(e["validation"], fmt="o", color="tab:blue")
+        ax.annotate(f"time {e['time_weight']:.2g}", (100 * (e["validation"]["Tc_relative"]["mean"] or 0),
+                                                     e["validation"]["Ci"]["mean"]), fontsize=8,
+                    xytext=(4, 4), textcoords="offset points")
+    dot(figs["defaults"], fmt="s", color="black", label="node's defaults")
+    ax.set_xlabel("Tc change against the defaults (%), validation")
+    ax.set_ylabel("mean Ci per trial, validation")
+    ax.set_title(f"{stem}: Ci / Tc front (blue), 95 % intervals", fontsize=10)
+    ax.grid(alpha=0.3)
+    ax.legend()
+    fig.tight_layout()
+    with atomic_path(path, suffix=".png") as tmp:
+        fig.savefig(tmp, dpi=110, format="png")
+    plt.close(fig)
 
 
 def tune_one(stem: str, group: str, job_sets: dict, args, cfg: TuneConfig, names, out_dir, base: dict,
@@ -915,6 +1030,7 @@ def tune_one(stem: str, group: str, job_sets: dict, args, cfg: TuneConfig, names
     print(f"{stem}: test set: defaults, exported file and no shared control on the same trials...", file=sys.stderr)
     test = test_report(problem, tuned, chosen, progress)
     mjx = check_mjx(problem, tuned, args.check_mjx, test, progress) if getattr(args, "check_mjx", 0) else None
+    pareto = pareto_front(problem, args.pareto, out_dir, stem, args, progress) if getattr(args, "pareto", 0) else None
     elapsed = time.perf_counter() - t0
     desc = describe_sets(job_sets, cfg)
     desc[sets.TRAIN]["trials_per_step"] = problem.step_size
@@ -927,7 +1043,7 @@ def tune_one(stem: str, group: str, job_sets: dict, args, cfg: TuneConfig, names
         "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
         "defaults": {n: P.complete(problem.base)[n] for n in names}, "exported": {n: tuned[n] for n in names},
         "sets": desc, "folds": folds_note, "candidates": list(candidates), "validation": validation, "test": test,
-        "check_mjx": mjx, "history": {m: s["history"] for m, s in states.items()},
+        "check_mjx": mjx, "pareto": pareto, "history": {m: s["history"] for m, s in states.items()},
         "monitor": {"trials": monitor.trials, "defaults": states[methods[0]]["monitor0"],
                     **{m: states[m]["history"][-1].get("monitor") for m in methods}},
         "rollouts": {m: s["rollouts"] for m, s in states.items()},
@@ -955,7 +1071,7 @@ def tune_one(stem: str, group: str, job_sets: dict, args, cfg: TuneConfig, names
     fixed = getattr(args, "_fixed", {})
     P.write_params(os.path.join(out_dir, f"{stem}.yaml"), {**fixed, **{n: tuned[n] for n in names}}, provenance,
                    header)
-    for m in methods:
+    for m in list(methods) + [f"pareto{i}.es" for i in range(getattr(args, "pareto", 0) or 0)]:
         try:
             os.remove(_ckpt_path(out_dir, f"{stem}.{m}"))
         except FileNotFoundError:
@@ -996,6 +1112,8 @@ def main(args) -> int:
         if args.steps < 1:
             raise InputError("--steps", "", f"must be at least 1, got {args.steps}")
         cfg = dataclasses.replace(cfg, steps=args.steps)
+    if getattr(args, "pareto", 0) and args.pareto < 0:
+        raise InputError("--pareto", "", f"must be at least 0, got {args.pareto}")
     if getattr(args, "check_mjx", 0) and args.check_mjx < 0:
         raise InputError("--check-mjx", "", f"must be at least 0, got {args.check_mjx}")
     if args.per_rider and not args.riders_file:

@@ -121,6 +121,9 @@ def _add_tune(sub):
     p.add_argument("--risk", choices=("mean", "cvar"), default="mean", help="what is minimised over riders: the mean "
                    "objective (default), or cvar: the mean over the worst 20 %% of riders of each rider's mean "
                    "objective (risk-averse; validation chooses by the same)")
+    p.add_argument("--pareto", type=int, default=0, metavar="K", help="also K CMA-ES runs along the Ci / Tc trade-off "
+                   "(time weight from 1/4 to 4x the group's), the front drawn from validation figures: writes "
+                   "G_pareto_I.yaml for each front file (test figures in G_report.md) and G_pareto.png")
     p.add_argument("--check-mjx", type=int, default=0, metavar="N", help="also run N test trials of the defaults and "
                    "the exported file on the MJX backend and report them beside the reduced model's")
     p.add_argument("--seed", type=int, default=0, help="random seed (default 0)")

@@ -233,3 +233,12 @@ def test_a_gradient_with_a_nonfinite_entry_is_not_stepped_on(tmp_path, monkeypat
     assert h[0]["values"] == {n: pytest.approx(float(v), rel=1e-6)
                               for n, v in zip(NAMES, np.asarray(tune.to_values(jnp.asarray(z0), NAMES)))}
     assert np.all(np.asarray(state["z"]) < z0)    # the second step moved against the positive gradient
+
+
+def test_the_front_keeps_only_points_no_other_beats_in_both():
+    pts = [(1.0, 0.10), (2.0, 0.02), (1.5, 0.12), (0.5, 0.30), (2.0, 0.05)]
+    assert tune.nondominated(pts) == [3, 0, 1]
+    w = objective.GROUP_WEIGHTS["abu"]
+    ws = tune.pareto_weights(w, 3)
+    assert [x.time for x in ws] == pytest.approx([w.time / 4, w.time, w.time * 4])
+    assert all(x._replace(time=w.time) == w for x in ws)
