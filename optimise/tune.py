@@ -329,8 +329,6 @@ class Problem:
     def reference(self, step: int, table) -> objective.Reference:
         """No-shared-control figures of the same trials (independent of the tuned parameters)."""
         if step not in self._refs:
-            if len(self._refs) > 4:
-                self._refs.clear()
             res = sim.batched_rollout(self.sim_cfg, P.controller_params(self.base),
                                       jnp.full(len(table.rider), sim.MODE_NO_SC, jnp.int32),
                                       trials.take(self.profiles, table.rider),
@@ -550,6 +548,13 @@ def validate_candidates(problem: Problem, candidates: dict[str, dict], progress:
                 entry["objective_change"] = {"change": d.to_json(), "relative": r.to_json()}
         out[lab] = entry
     out["objective"] = "CVaR (worst 20 % of riders)" if problem.risk == "cvar" else "mean per trial"
+    if "grad" in candidates and "es" in candidates:   # the two methods, paired on the same trials
+        if problem.risk == "cvar":
+            _, d = stats.paired_cvar(j["grad"], j["es"], clusters)
+            out["es_vs_grad"] = {"change": d.to_json()}
+        else:
+            d, r = stats.paired_difference(j["grad"], j["es"], clusters)
+            out["es_vs_grad"] = {"change": d.to_json(), "relative": r.to_json()}
     out["no_sc_Ci"] = stats.mean(results["no_sc"]["Ci"], clusters, np.asarray(results["no_sc"]["diverged"]) <= 0).to_json()
     out["trials_per_candidate"] = int(len(table.rider))
     return out
@@ -870,7 +875,14 @@ def write_report(path: str, stem: str, prov: dict, figures: Sequence[str]) -> No
         ch = v.get("objective_change", {}).get("change")
         L.append(f"| {c} | {_cell(v['objective'], fmt='.3f')} | {_cell(ch, fmt='+.3f') if ch else '-'} | "
                  f"{_cell(v['Ci'], fmt='.2f')} |")
-    L += ["", f"{prov['validation']['trials_per_candidate']} trials per candidate.", "", "## Sets", "",
+    L += ["", f"{prov['validation']['trials_per_candidate']} trials per candidate."]
+    if "es_vs_grad" in prov["validation"]:
+        rs = prov["rider_seconds"]
+        L += ["", f"CMA-ES against the gradient method, paired on validation: objective change "
+                  f"{_cell(prov['validation']['es_vs_grad']['change'], fmt='+.3f')}; simulation spent: gradient "
+                  f"{rs['grad'] / 1e3:.0f}k rider-seconds (a gradient rollout counted {GRADIENT_COST:g}x), CMA-ES "
+                  f"{rs['es'] / 1e3:.0f}k."]
+    L += ["", "## Sets", "",
           "| set | riders | courses | trials | noise stream |", "| --- | --- | --- | --- | --- |"]
     for name, s in prov["sets"].items():
         L.append(f"| {name} | {s['riders']} | {', '.join(s['courses'])} | {s['trials']} | {s['noise_stream']} |")
@@ -893,7 +905,7 @@ def write_report(path: str, stem: str, prov: dict, figures: Sequence[str]) -> No
             v = m[backend]["vs_defaults"]["tuned"]
             L.append(f"- {backend}: Ci change {_cell(v['Ci']['change'], fmt='+.2f')}, "
                      f"Tc change {_cell(v['Tc']['relative'], 100, '+.1f')} %")
-    L += ["", f"pure-jax {prov['software']}, {prov['date']}, seed {prov['seed']}, "
+    L += ["", f"{prov['software']}, {prov['date']}, seed {prov['seed']}, "
               f"{prov['wall_seconds']:.0f} s wall. Full provenance: {stem}.json.", ""]
     write_text(path, "\n".join(L))
 
