@@ -837,11 +837,18 @@ def summary_lines(stem: str, test: dict) -> list[str]:
             continue
         a, b = fig["defaults"][metric], fig["tuned"][metric]
         out.append(f"test {metric} {a['mean']:{fmt}} -> {b['mean']:{fmt}}: change {d.text('+' + fmt)}, "
-                   f"{r.text('+.1f', pct=True)} ({d.n_trials} trials, {d.n_riders} riders; 95 % intervals)")
+                   f"{r.text('+.1f', pct=True)} ({_behind(test, d)}; 95 % intervals)")
     nf = test["blocks"][compare.POOLED]["figures"]
     out.append(f"test falls {nf['defaults']['fell']} -> {nf['tuned']['fell']}, unfinished {nf['defaults']['unfinished']} "
                f"-> {nf['tuned']['unfinished']}; no shared control Ci {nf['no_sc']['Ci']['mean']:.2f}")
     return [f"{stem}: {line}" for line in out]
+
+
+def _behind(test: dict, iv: stats.Interval) -> str:
+    """What stands behind an interval: trials and riders, or one rider's trials."""
+    if test["intervals_over"] == "riders":
+        return f"{iv.n_trials} trials, {iv.n_riders} riders"
+    return f"{iv.n_trials} trials of one rider, resampled by course and trial"
 
 
 def write_report(path: str, stem: str, prov: dict, figures: Sequence[str]) -> None:
@@ -1068,7 +1075,7 @@ def tune_one(stem: str, group: str, job_sets: dict, args, cfg: TuneConfig, names
     r_tc = _pooled(test, "Tc", "relative")
     header = [f"pure-jax tuned parameters · {'rider ' + stem if stem != group else 'group ' + group} · "
               f"{chosen} · seed {args.seed}",
-              (f"test set, against the node's defaults on the same {d_ci.n_trials} trials ({d_ci.n_riders} riders): "
+              (f"test set, against the node's defaults on the same trials ({_behind(test, d_ci)}): "
                f"Ci {r_ci.text('+.1f', pct=True)}, Tc {r_tc.text('+.1f', pct=True)} (95 % intervals)")
               if d_ci is not None and r_ci is not None and r_tc is not None else "test set: no figures",
               f"pure-jax {__version__}, {provenance['date']}; report {stem}_report.md, provenance {stem}.json"]

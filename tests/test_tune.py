@@ -242,3 +242,29 @@ def test_the_front_keeps_only_points_no_other_beats_in_both():
     ws = tune.pareto_weights(w, 3)
     assert [x.time for x in ws] == pytest.approx([w.time / 4, w.time, w.time * 4])
     assert all(x._replace(time=w.time) == w for x in ws)
+
+
+@pytest.mark.slow
+def test_the_quick_job_writes_a_node_file_with_its_test_claim(tmp_path, capsys):
+    """End to end (--quick sizes): the node's file, its provenance and report; the YAML's header
+    carries the pooled test-set change with its interval; the three sets' riders and courses
+    are disjoint in the provenance too; every figure behind the claim has its trial count."""
+    import json
+    out = tmp_path / "q"
+    assert cli(["tune", "--group", "abu", "--quick", "--out", str(out)]) == 0
+    printed = capsys.readouterr().out
+    assert "test Ci" in printed and "95 % intervals" in printed
+    for name in ("abu.yaml", "abu.json", "abu_report.md", "abu_test.png", "abu_convergence.png"):
+        assert (out / name).exists(), name
+    header = (out / "abu.yaml").read_text().splitlines()[1]
+    assert header.startswith("# test set") and "Ci " in header and "[" in header
+    values = P.load_params(str(out / "abu.yaml"))
+    assert set(values) == set(NAMES)
+    prov = json.loads((out / "abu.json").read_text())
+    s = prov["sets"]
+    assert not set(s["train"]["courses"]) & set(s["validation"]["courses"])
+    assert not set(s["test"]["courses"]) & (set(s["train"]["courses"]) | set(s["validation"]["courses"]))
+    assert not set(s["train"]["rider_ids"]) & set(s["test"]["rider_ids"])
+    pooled = prov["test"]["blocks"]["pooled"]["vs_defaults"]["tuned"]["Ci"]["change"]
+    assert pooled["n_trials"] == prov["test"]["trials_per_set"] >= tune.TuneConfig.quick().test_trials
+    assert prov["method"] in ("defaults", "grad", "es") and prov["nonfinite"]["grad"]["count"] >= 0
