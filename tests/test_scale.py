@@ -88,7 +88,7 @@ def test_the_tuners_objective_and_gradient_over_two_processes_of_two_devices_agr
     one device's, bit for bit, and the gradient within float32 rounding. (Before
     shard.over_devices ran a lone trial as two copies, the gradient differed by 1.8e-6
     relative here: a trial alone rounds otherwise. Bit for bit on an AMD EPYC (AVX2); on an
-    Intel Xeon with AVX-512, session 14, 4 of the 5 entries differed by up to 9.3e-8 relative:
+    Intel Xeon with AVX-512 4 of the 5 entries differed by up to 9.3e-8 relative:
     presumably a batch of 3 and one of 2 round a forward-mode tangent differently there.)"""
     one, multi = runs
     for m in multi:
@@ -97,45 +97,24 @@ def test_the_tuners_objective_and_gradient_over_two_processes_of_two_devices_agr
         np.testing.assert_allclose(m["grad"], one["grad"], rtol=1e-6, atol=0, err_msg="grad")
 
 
-def test_each_program_compiles_once_however_many_devices_and_processes_run_it(runs):
-    """The script runs 3 programs (the closed loop, for the trial table and the tuner's
-    no-shared-control reference; the exact objective; the forward gradient), with the same
-    shapes in both processes. Each is compiled by one of the two processes and received by the
-    other (whichever asks first compiles it). Process 0 runs all 3 on both its devices (its 6
-    trials 1 + 1 a call, the tuner's 2 trials 1 + 1), so it loads each once onto its other
-    device; process 1 runs only the loop on both (the tuner's lone trial runs on its first
-    device)."""
-    _, multi = runs
-    counts = [{k: int(m[f"compile_{k}"]) for k in ("compiled", "received", "loaded", "fallback")} for m in multi]
-    assert [c["compiled"] + c["received"] for c in counts] == [3, 3]
-    assert sum(c["compiled"] for c in counts) == 3
-    assert [c["loaded"] for c in counts] == [3, 1] and [c["fallback"] for c in counts] == [0, 0]
-
-
-def test_shard_jit_compiles_once_for_two_devices_and_falls_back_to_a_compile_each():
-    """On a toy program (a static scale, an array, a Python number): the first device compiles,
-    the second loads that executable, a third call on the first device reuses it; each result
-    is ``jax.jit``'s on the device it was given. With loading broken, the second device
-    compiles its own, the results stay right, and one warning says so."""
+def test_shard_jit_is_jax_jit_on_each_device_and_inside_another_jit():
+    """On a toy program (a static scale, an array, a Python number, compile options given as a
+    function): each call's result is ``jax.jit``'s, on the device its argument is committed to,
+    and inside another jit the function traces as ``jax.jit``'s does."""
     r = _report(_run([], TWO_DEVICES, TOY_SCRIPT))
     assert r["devices"] == [[0], [1], [0]] and r["equal"] == [True, True, True]
-    assert r["counts"] == {"compiled": 1, "loaded": 1}
-    assert r["broken_equal"] == [True, True]
-    assert r["broken_counts"] == {"compiled": 2, "fallback": 1}
-    assert len(r["warnings"]) == 1 and "broken on purpose" in r["warnings"][0]
+    assert r["nested_equal"]
 
 
-def test_shard_jit_compiles_once_for_two_processes():
-    """The toy program in two jax.distributed processes of two devices each: one process
-    compiles it and the other receives it (whichever asks first compiles), and each loads it
-    onto its second device; every result is ``jax.jit``'s."""
+def test_shard_jit_and_gather_in_two_processes():
+    """The toy program in two jax.distributed processes of two devices each: every result is
+    ``jax.jit``'s, and :func:`shard.gather` gives both processes both rows, in process order
+    (the toy's sums 18, 66, 114 plus the process index)."""
     addr = f"127.0.0.1:{_free_port()}"
     reports = [_report(p) for p in [_run([addr, "2", str(i)], TWO_DEVICES, TOY_SCRIPT) for i in range(2)]]
     for r in reports:
-        assert r["equal"] == [True, True, True]
-        assert r["counts"]["loaded"] == 1 and r["counts"].get("fallback", 0) == 0
-        assert r["counts"].get("compiled", 0) + r["counts"].get("received", 0) == 1
-    assert sorted(r["counts"].get("compiled", 0) for r in reports) == [0, 1]
+        assert r["equal"] == [True, True, True] and r["nested_equal"]
+        assert r["gathered"] == [[18.5, 66.5, 114.5], [19.5, 67.5, 115.5]]
 
 
 def test_a_trials_figures_do_not_depend_on_the_trials_beside_it():
@@ -149,10 +128,9 @@ def test_a_trials_figures_do_not_depend_on_the_trials_beside_it():
 
     Not every batch: over 6 s on st_narrow and zz_wide, 12 trials got the same figures in
     batches of 12, 24 and 96, and other last bits (intrusiveness, oscillation, clearance...) in
-    batches of 512 and 840 (session 16, `python -m bench.batch_dependence`). The exact
-    controller's far strip sums were jnp.sum, which YNNPACK adds in an order that changes
-    between those sizes; as reductions.lane_sums (session 24) the 12 agree in all four, and the loop
-    got faster. The smooth controller's are still jnp.sum (as reductions.sums the smooth
+    batches of 512 and 840 when the exact controller's far strip sums were jnp.sum, which
+    YNNPACK adds in an order that changes between those sizes; as reductions.lane_sums the 12
+    agree in all four (`python -m pure_jax.bench.batch_dependence`). The smooth controller's are still jnp.sum (as reductions.sums the smooth
     objective ran 55 % slower, bench.ab): its device split stays exact where the per-device
     shape does not depend on the device count (run_trials' chunk) and in the tuner's batches."""
     import jax

@@ -4,8 +4,8 @@ and compares what they write with its own one-device figures).
 
 usage: multiprocess_scale.py OUT.npz [COORDINATOR NUM_PROCESSES PROCESS_ID]
 Writes every TrialResult field of the table (as ``trial_<field>``; each process gathers all
-slices), what one CMA-ES step and one gradient step read (every process gets the whole result)
-and pure_jax.shard.COMPILE_COUNTS (as ``compile_<count>``).
+slices) and what one CMA-ES step and one gradient step read (every process gets the whole
+result).
 """
 import os
 import sys
@@ -19,15 +19,15 @@ if len(sys.argv) > 2:
 import jax  # noqa: E402
 
 from optimise import trials  # noqa: E402
-from pure_jax import params as P, shard  # noqa: E402
+from pure_jax import params as P  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 import shared_runs  # noqa: E402
 
 # 12 trials: 6 a process, 1 + 1 a call between the devices (each device a lone trial's two
 # copies). They run the very program of the tuner's no-shared-control reference below (the
-# same config, courses and batch shape: a device's share of 2, or a lone trial's two copies),
-# compiled once for both: the script is mostly compiling.
+# same config, courses and batch shape: a device's share of 2, or a lone trial's two copies):
+# the script is mostly compiling.
 profiles, courses, table = shared_runs.two_course_inputs()
 res = trials.run_trials(shared_runs.LOOP, P.controller_params(), profiles, courses, table, seed=shared_runs.TRIAL_SEED,
                         chunk=1, progress=False)
@@ -35,5 +35,4 @@ res = trials.run_trials(shared_runs.LOOP, P.controller_params(), profiles, cours
 # first one's devices
 figures = shared_runs.tuner_figures(shared_runs.tiny_problem())
 np.savez(sys.argv[1], processes=jax.process_count(), devices=jax.local_device_count(),
-         **{f"compile_{k}": shard.COMPILE_COUNTS[k] for k in ("compiled", "received", "loaded", "fallback")},
          **{f"trial_{k}": v for k, v in res.items()}, **figures)
