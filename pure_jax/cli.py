@@ -118,7 +118,7 @@ def _add_bench(sub):
     p.add_argument("--skip-mjx", action="store_true", help="leave out the MJX backend")
     p.add_argument("--skip-tune-job", action="store_true",
                    help="leave out the default tuning job (pure-jax tune --group all, 5 to 10 minutes on 2 cores)")
-    p.set_defaults(handler="bench.run:main")
+    p.set_defaults(handler="pure_jax.bench.run:main")
 
 
 def default_cpu_devices() -> int:

@@ -5,7 +5,7 @@ trials and runs on it the very program one device would run on its share (dispat
 all before any is awaited, so the devices run together). The
 rollout is embarrassingly parallel, and a trial's figures do not depend on which other
 trials share its batch (tests/test_scale.py), so results are bit-identical to one device.
-(Nor, with the exact controller, on its size: ``python -m bench.batch_dependence``; the
+(Nor, with the exact controller, on its size: ``python -m pure_jax.bench.batch_dependence``; the
 smooth controller's strip sums round otherwise in their last bit between 96 and 512 trials.
 ``optimise.trials.run_trials`` gives each device the same shape whatever the device count.)
 (A ``shard_map`` over a mesh was not: XLA compiles the per-device program of a partitioned

@@ -1,11 +1,11 @@
-"""bench.run's timing in turns: the order of calls, and the round-by-round ratio; bench.sharding's
+"""pure_jax.bench.run's timing in turns: the order of calls, and the round-by-round ratio; pure_jax.bench.sharding's
 one-core hold."""
 import os
 
 import pytest
 
-from bench import sharding
-from bench.run import Timed, _paired_ratio_median, _time_in_turns
+from pure_jax.bench import sharding
+from pure_jax.bench.run import Timed, _paired_ratio_median, _time_in_turns
 
 
 def test_programs_are_called_in_turns_after_one_untimed_call_each():

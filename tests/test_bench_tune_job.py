@@ -1,4 +1,4 @@
-"""bench.tune_job's measurement: the child's own peak memory, wall time and exit status.
+"""pure_jax.bench.tune_job's measurement: the child's own peak memory, wall time and exit status.
 
 The numbers are set by the children themselves (an array of known size, a known sleep, a
 known exit status), not read back from the code under test. The tuning job itself is
@@ -8,7 +8,7 @@ import sys
 
 import numpy as np
 
-from bench.tune_job import run_measured
+from pure_jax.bench.tune_job import run_measured
 
 MB = 1_000_000
 

@@ -131,7 +131,7 @@ def test_a_trials_figures_do_not_depend_on_the_trials_beside_it():
     batches of 512 and 840 when the exact controller's far strip sums were jnp.sum, which
     YNNPACK adds in an order that changes between those sizes; as reductions.lane_sums the 12
     agree in all four (`python -m pure_jax.bench.batch_dependence`). The smooth controller's are still jnp.sum (as reductions.sums the smooth
-    objective ran 55 % slower, bench.ab): its device split stays exact where the per-device
+    objective ran 55 % slower, pure_jax.bench.ab): its device split stays exact where the per-device
     shape does not depend on the device count (run_trials' chunk) and in the tuner's batches."""
     import jax
     import jax.numpy as jnp

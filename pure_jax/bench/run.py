@@ -9,9 +9,9 @@ Every figure is a ratio or a rate measured here, in this process, on this machin
 - the arithmetic limit of this loop on this machine: XLA's flop count per
   rider-second over a measured matmul peak,
 - sharded (all local devices) versus one device at the same total batch: run in a
-  subprocess with 2 CPU devices (``bench/sharding.py``),
+  subprocess with 2 CPU devices (``pure_jax/bench/sharding.py``),
 - the default tuning job's wall time and peak memory, ``pure-jax tune --group all`` in a
-  child process (``bench/tune_job.py``).
+  child process (``pure_jax/bench/tune_job.py``).
 """
 from __future__ import annotations
 
@@ -340,7 +340,7 @@ def matmul_peak_flops() -> float:
 
 def sharding_subprocess(batch: int, seconds: float) -> dict:
     env = dict(os.environ, XLA_FLAGS="--xla_force_host_platform_device_count=2")
-    cmd = [sys.executable, "-m", "bench.sharding", "--batch", str(batch), "--seconds", str(seconds)]
+    cmd = [sys.executable, "-m", "pure_jax.bench.sharding", "--batch", str(batch), "--seconds", str(seconds)]
     out = subprocess.run(cmd, env=env, capture_output=True, text=True, timeout=1800)
     if out.returncode != 0:
         return {"error": out.stderr.strip().splitlines()[-1] if out.stderr.strip() else "failed"}
@@ -359,7 +359,7 @@ def main(args) -> int:
               ("peak_flops", matmul_peak_flops),
               ("sharding", lambda: sharding_subprocess(args.batch, min(args.seconds, 1.0)))]
     if not args.skip_tune_job:
-        from bench.tune_job import tune_job
+        from pure_jax.bench.tune_job import tune_job
         steps.append(("tune_job", tune_job))
     for name, fn in steps:
         print(f"bench: {name} ...", file=sys.stderr, flush=True)

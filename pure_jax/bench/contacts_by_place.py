@@ -1,6 +1,6 @@
 """Where the collisions are: per course and mode, first-contact classes of the boxes by place.
 
-``python -m bench.contacts_by_place [--courses STN ZZN] [--seed 0]``: the study's 20 riders
+``python -m pure_jax.bench.contacts_by_place [--courses STN ZZN] [--seed 0]``: the study's 20 riders
 (seed 0) x 3 trials per course and mode at the node's defaults; every box is a corner box
 (within 0.9 m of an inner route vertex: inside or outside the turn) or a straight one, and
 the means per trial of touches (t), moves (m) and failures (f) are printed per place

@@ -1,7 +1,7 @@
 """The default tuning job's wall time and peak memory, as a user runs it (targets.md: within
 10 minutes, compilation included, and under 4 GB).
 
-``python -m bench.tune_job [--group all] [--json OUT.json]`` runs ``pure-jax tune --group G
+``python -m pure_jax.bench.tune_job [--group all] [--json OUT.json]`` runs ``pure-jax tune --group G
 --out TMPDIR`` with its defaults in a child process (the device count the command line gives
 it: one JAX CPU device per core unless ``XLA_FLAGS`` already sets one) and reports its wall
 time, its peak resident memory (:func:`run_measured`) and the values it exported.
@@ -72,7 +72,7 @@ def tune_job(group: str = "all") -> dict:
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m bench.tune_job", description=__doc__.split("\n\n")[0])
+    ap = argparse.ArgumentParser(prog="python -m pure_jax.bench.tune_job", description=__doc__.split("\n\n")[0])
     ap.add_argument("--group", choices=("abu", "mwcu", "all"), default="all")
     ap.add_argument("--json", default=None, help="also write the report here")
     a = ap.parse_args(argv)

@@ -1,10 +1,10 @@
 """Where the closed loop's time goes, by ablation: the loop's wall time with one part taken out.
 
-``python -m bench.ablate [--batch 1024] [--seconds 1] [--rounds 8] [--devices 2] [--parts physics,scan,...]``
+``python -m pure_jax.bench.ablate [--batch 1024] [--seconds 1] [--rounds 8] [--devices 2] [--parts physics,scan,...]``
 
 Each part is replaced, while the program is traced, by something that costs next to nothing
 (:data:`PARTS` says what each returns instead); the full loop and every ablated one are
-compiled in one process and timed in turns (``bench.run._time_in_turns``), the batch split over
+compiled in one process and timed in turns (``pure_jax.bench.run._time_in_turns``), the batch split over
 ``--devices`` CPU devices as ``pure-jax bench`` runs it. A part's share is what its removal
 saves: 1 - its program's best time over the full loop's, and the median of the same ratio
 round by round. The ablated loops compute other things (the robot no longer moves, the scan
@@ -12,7 +12,7 @@ sees nothing), so their downstream work may change too: a share bounds what a fa
 that part alone could save. A part whose program gives the full loop's results bit for bit is
 flagged: its patch did not reach the traced loop (it found nothing to replace).
 
-Why not the profiler (``python -m bench.profile``): its kernel times are the devices' kernel
+Why not the profiler (``python -m pure_jax.bench.profile``): its kernel times are the devices' kernel
 time, and on 2 cores the devices' kernels overlap and one device's independent kernels run at
 once, so a kernel's share need not be what its removal saves (session 23: the far strip sums'
 kernels and the soft penalty's looked like 10 % and 4 % of the time; removing the penalty saved
@@ -151,7 +151,7 @@ PARTS = {
 def ablate(batch: int, seconds: float, rounds: int, parts: list[str]) -> list[dict]:
     import jax
     import numpy as np
-    from bench.run import _inputs, _paired_ratio_median, _time_in_turns
+    from pure_jax.bench.run import _inputs, _paired_ratio_median, _time_in_turns
     from pure_jax import params as P
     from pure_jax import shard, sim
 
@@ -197,7 +197,7 @@ def ablate(batch: int, seconds: float, rounds: int, parts: list[str]) -> list[di
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m bench.ablate", description=__doc__.split("\n\n")[0])
+    ap = argparse.ArgumentParser(prog="python -m pure_jax.bench.ablate", description=__doc__.split("\n\n")[0])
     ap.add_argument("--batch", type=int, default=1024)
     ap.add_argument("--seconds", type=float, default=1.0)
     ap.add_argument("--rounds", type=int, default=8)
@@ -209,7 +209,7 @@ def main(argv=None) -> int:
     if unknown:
         ap.error(f"--parts: unknown part(s) {', '.join(unknown)} (known: {', '.join(PARTS)})")
     if "jax" in sys.modules:
-        raise SystemExit("bench.ablate must set the device count before JAX is imported")
+        raise SystemExit("pure_jax.bench.ablate must set the device count before JAX is imported")
     os.environ["XLA_FLAGS"] = (os.environ.get("XLA_FLAGS", "")
                                + f" --xla_force_host_platform_device_count={a.devices}").strip()
     rows = ablate(a.batch, a.seconds, a.rounds, parts)

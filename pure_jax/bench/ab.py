@@ -1,14 +1,14 @@
 """Two source trees timed in turns: the same programs, compiled once in each, one call of each per round.
 
-``python -m bench.ab BASE_TREE NEW_TREE [--rounds 10] [--batch 128] [--seconds 2] [--loop-batch 512] [--devices 1]``
+``python -m pure_jax.bench.ab BASE_TREE NEW_TREE [--rounds 10] [--batch 128] [--seconds 2] [--loop-batch 512] [--devices 1]``
 
 Each tree (a checkout: ``git worktree add /tmp/base HEAD~1``) runs in a long-lived worker
 process of its own with one JAX CPU device: it compiles the smooth objective and its
-forward-mode gradient as ``pure-jax bench`` times them (``bench.run.gradient_programs``) and,
-with ``--loop-batch``, the closed loop (``bench.run.loop_program``, 1 s), then times one call
+forward-mode gradient as ``pure-jax bench`` times them (``pure_jax.bench.run.gradient_programs``) and,
+with ``--loop-batch``, the closed loop (``pure_jax.bench.run.loop_program``, 1 s), then times one call
 per request. With ``--devices 2`` each worker splits the CPU into that many JAX devices and
 the loop shards its batch over them, as ``pure-jax bench`` runs it (on one device held to one
-core, removed work hardly shows: docs/throughput_log.md, session 23); the smooth programs
+core, removed work hardly shows: docs/throughput_log.md); the smooth programs
 stay on one device. The coordinator asks each worker for one call of each program per round, in
 turns, so a slow spell of a shared machine costs both trees alike, and prints each one's best
 and median, and the gradient ratio. It also prints both trees' objective and gradient, and a digest of
@@ -26,14 +26,17 @@ import time
 
 
 def worker(tree: str, batch: int, seconds: float, loop_batch: int, devices: int = 1) -> None:
-    # this file's own tree started the worker: the tree under test comes first, its bench too
+    # this file's own tree started the worker: the tree under test comes first, its package too
     sys.path.insert(0, tree)
-    for name in [m for m in sys.modules if m == "bench" or m.startswith("bench.")]:
+    for name in [m for m in sys.modules if m.split(".")[0] in ("pure_jax", "bench")]:
         del sys.modules[name]
     os.chdir(tree)
     import jax
     import numpy as np
-    from bench.run import gradient_programs, loop_program
+    try:
+        from pure_jax.bench.run import gradient_programs, loop_program
+    except ModuleNotFoundError:   # a tree from before the benchmarks moved into the package
+        from bench.run import gradient_programs, loop_program
     fns, z = gradient_programs(batch, seconds)
     progs = {k: (fns[k], (z,)) for k in ("value", "forward")}
     if loop_batch:
@@ -60,7 +63,7 @@ def worker(tree: str, batch: int, seconds: float, loop_batch: int, devices: int 
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m bench.ab", description=__doc__.split("\n\n")[0])
+    ap = argparse.ArgumentParser(prog="python -m pure_jax.bench.ab", description=__doc__.split("\n\n")[0])
     ap.add_argument("base")
     ap.add_argument("new")
     ap.add_argument("--rounds", type=int, default=10)
@@ -75,10 +78,10 @@ def main(argv=None) -> int:
         return 0
     env = dict(os.environ, XLA_FLAGS=f"--xla_force_host_platform_device_count={a.devices}")
     trees = {"base": os.path.abspath(a.base), "new": os.path.abspath(a.new)}
-    here = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    here = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
     workers = {}
     for name, tree in trees.items():
-        cmd = [sys.executable, "-m", "bench.ab", tree, tree, "--worker", "--batch", str(a.batch),
+        cmd = [sys.executable, "-m", "pure_jax.bench.ab", tree, tree, "--worker", "--batch", str(a.batch),
                "--seconds", str(a.seconds), "--loop-batch", str(a.loop_batch), "--devices", str(a.devices)]
         workers[name] = subprocess.Popen(cmd, stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True, bufsize=1,
                                          env=env, cwd=here)

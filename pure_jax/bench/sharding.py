@@ -55,7 +55,7 @@ def main() -> None:
     ap.add_argument("--seconds", type=float, default=1.0)
     ap.add_argument("--repeats", type=int, default=3, help="timed runs of each, in turns (best taken)")
     a = ap.parse_args()
-    from bench.run import _inputs, _paired_ratio_median, _time_in_turns
+    from pure_jax.bench.run import _inputs, _paired_ratio_median, _time_in_turns
     from pure_jax import params as P, sim
     cfg = sim.SimConfig(max_seconds=a.seconds, early_exit=False)
     params = P.controller_params()

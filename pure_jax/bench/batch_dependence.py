@@ -1,6 +1,6 @@
 """Whether a trial's figures depend on the size of the batch it runs in.
 
-``python -m bench.batch_dependence [--sizes 24,96,512,840] [--seconds 6]``
+``python -m pure_jax.bench.batch_dependence [--sizes 24,96,512,840] [--seconds 6]``
 
 Runs 12 trials (3 riders x st_narrow and zz_wide x no shared control and shared control, the
 node's defaults) in a batch of their own, then as the first 12 of batches of each size (more

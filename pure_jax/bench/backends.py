@@ -4,7 +4,7 @@ Runs the same trials (riders x courses x trials, shared control on) under 8 para
 sets on the reduced and the MJX backend and reports the mean Ci per set on each, and
 the Spearman rank correlation of the two rankings (target >= 0.8).
 
-    python -m bench.backends --json docs/backends.json [--riders 4] [--trials 1]
+    python -m pure_jax.bench.backends --json docs/backends.json [--riders 4] [--trials 1]
 """
 from __future__ import annotations
 

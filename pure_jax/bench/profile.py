@@ -1,6 +1,6 @@
 """Where the closed loop's time goes: kernel time by the source function that made each kernel.
 
-``python -m bench.profile [--batch 512] [--seconds 1] [--devices 1] [--top 25] [--program loop] [--by function]``
+``python -m pure_jax.bench.profile [--batch 512] [--seconds 1] [--devices 1] [--top 25] [--program loop] [--by function]``
 
 Runs the reduced closed loop once to compile and once under ``jax.profiler`` (a Perfetto
 trace, read back here), then attributes every kernel's time to the innermost Python
@@ -86,7 +86,7 @@ def _shapes(hlo_text: str) -> dict[str, str]:
 
 def profile(batch: int, seconds: float, top: int, program: str = "loop", by: str = "function") -> None:
     import jax
-    from bench.run import gradient_programs, loop_program
+    from pure_jax.bench.run import gradient_programs, loop_program
     if program == "loop":
         from pure_jax import sim
         _, _, fn, inputs = loop_program("reduced", batch, seconds)
@@ -133,14 +133,14 @@ def profile(batch: int, seconds: float, top: int, program: str = "loop", by: str
 
 
 def sweep(batches, seconds: float) -> None:
-    from bench.run import closed_loop
+    from pure_jax.bench.run import closed_loop
     for b in batches:
         r = closed_loop("reduced", b, seconds)
         print(f"batch {b}: {r['rider_seconds_per_s']:.0f} rider-s/s (compile {r['compile_s']:.1f} s apart)")
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m bench.profile", description=__doc__.split("\n\n")[0])
+    ap = argparse.ArgumentParser(prog="python -m pure_jax.bench.profile", description=__doc__.split("\n\n")[0])
     ap.add_argument("--batch", type=int, default=512)
     ap.add_argument("--seconds", type=float, default=1.0)
     ap.add_argument("--devices", type=int, default=1, help="JAX CPU devices (set before JAX starts)")
@@ -153,7 +153,7 @@ def main(argv=None) -> int:
                          "and result shape (how session 18 found layout copies)")
     a = ap.parse_args(argv)
     if "jax" in sys.modules:
-        raise SystemExit("bench.profile must set the device count before JAX is imported")
+        raise SystemExit("pure_jax.bench.profile must set the device count before JAX is imported")
     os.environ["XLA_FLAGS"] = (os.environ.get("XLA_FLAGS", "")
                                + f" --xla_force_host_platform_device_count={a.devices}").strip()
     if a.sweep:
