@@ -100,7 +100,11 @@ def validate(values: Mapping[str, Any], source: str = "parameters") -> dict[str,
         spec = LIVE_PARAMS[name]
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             raise InputError(source, name, f"expected a number in [{spec.lo:g}, {spec.hi:g}], got {value!r}")
-        value = float(value)
+        try:
+            value = float(value)
+        except OverflowError:   # an integer past float range
+            raise InputError(source, name, f"an integer too large for a float is outside the node's range "
+                                           f"[{spec.lo:g}, {spec.hi:g}]") from None
         if not math.isfinite(value) or not spec.lo <= value <= spec.hi:
             raise InputError(source, name, f"{value:g} is outside the node's range [{spec.lo:g}, {spec.hi:g}]")
         out[name] = value

@@ -13,6 +13,7 @@ from __future__ import annotations
 import os
 import sys
 import zipfile
+import zlib
 from typing import Any, Mapping
 
 import jax
@@ -96,6 +97,13 @@ def replay_log(params, log: Mapping[str, Any], mode=3, **kwargs):
 
 # --------------------------------------------------------------------------- the log file
 
+#: What reading a damaged NPZ can raise: numpy's header checks (ValueError), a broken or cut
+#: archive (BadZipFile, EOFError, OSError), a damaged compressed member (zlib.error), and
+#: flags in a member's header that ask for a compression method or a password that the
+#: archive does not have (NotImplementedError, RuntimeError).
+_UNREADABLE = (ValueError, OSError, EOFError, zipfile.BadZipFile, zlib.error, NotImplementedError, RuntimeError)
+
+
 def load_log(path: str | os.PathLike) -> dict[str, np.ndarray]:
     """Reads and checks a controller log (formats.md); float64 arrays.
 
@@ -110,7 +118,7 @@ def load_log(path: str | os.PathLike) -> dict[str, np.ndarray]:
         raise InputError(path, "", "not a file")
     try:
         npz = np.load(path, allow_pickle=False)
-    except (ValueError, OSError, EOFError, zipfile.BadZipFile) as e:
+    except _UNREADABLE as e:
         raise InputError(path, "", f"not an NPZ archive ({type(e).__name__})") from None
     if not isinstance(npz, np.lib.npyio.NpzFile):
         raise InputError(path, "", "not an NPZ archive (a single .npy array?)")
@@ -121,7 +129,7 @@ def load_log(path: str | os.PathLike) -> dict[str, np.ndarray]:
                 raise InputError(path, name, f"missing array (a log holds {', '.join(LOG_ARRAYS)})")
             try:
                 raw[name] = npz[name]
-            except (ValueError, OSError, EOFError, zipfile.BadZipFile) as e:
+            except _UNREADABLE as e:
                 raise InputError(path, name, f"cannot read the array ({type(e).__name__})") from None
 
     out: dict[str, np.ndarray] = {}

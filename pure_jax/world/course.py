@@ -105,7 +105,10 @@ class Course(NamedTuple):
 def _number(src: str, field: str, v) -> float:
     if isinstance(v, bool) or not isinstance(v, (int, float)):
         raise InputError(src, field, f"must be a number, got {v!r}")
-    f = float(v)
+    try:
+        f = float(v)
+    except OverflowError:   # an integer past float range
+        raise InputError(src, field, "must be a finite number, got an integer too large for a float") from None
     if not math.isfinite(f):
         raise InputError(src, field, f"must be a finite number, got {v!r}")
     return f
