@@ -90,8 +90,7 @@ def normal(key, shape, dtype=jnp.float32):
     Under ``vmap`` the draws are computed with the batch as their minor axis
     (:func:`_normal_batched`): a loop's ``lax.scan`` over the leading axis of the draws then
     reads them as they lie. Computed batch-major (JAX's ``vmap`` of the per-key code), XLA:CPU
-    ran the closed loop's (10, 2) draws a trial in rows of 20 with a key each, about 5x slower
-    (session 26)."""
+    ran the closed loop's (10, 2) draws a trial in rows of 20 with a key each, about 5x slower."""
     words, _ = _raw(key)
     if jnp.dtype(dtype) != jnp.float32 or words is None or words.ndim != 1:
         return jax.random.normal(key, shape, dtype)

@@ -121,7 +121,7 @@ def test_lane_sum_keeps_its_order_in_a_big_batch():
     """reductions.lane_sum, one array's lane sum (the rider's speed limits): in a batch of 840
     (17, 8) rows, past YNNPACK's 4096 elements, each trial's sum is the rows in order, then the
     lanes in pairs, as a batch of two gives it. (lane_sums(x, partner)[0] alone lost its
-    unused partner in XLA and went to YNNPACK, whose order differed at batch 840, session 25.)"""
+    unused partner in XLA and went to YNNPACK, whose order differed at batch 840.)"""
     x = np.random.default_rng(1).uniform(size=(840, 17, 8)).astype(np.float32)
     want = _rows_then_lanes(x)
     big = np.asarray(jax.jit(jax.vmap(reductions.lane_sum))(jnp.asarray(x)))

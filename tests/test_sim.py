@@ -29,7 +29,7 @@ def test_loop_route_progress_is_route_progress():
     that reads it) gives route_progress's figures, on a study course's route and on the
     hand-made one above (at its corner and on its repeated points), to the last bit or so:
     XLA:CPU may contract a product and the sum after it into one fused multiply-add, and does
-    so differently in different programs (session 27). And a point's figure is the same alone
+    so differently in different programs. And a point's figure is the same alone
     and in batches of any size."""
     spec = world_course.load_course("zz_narrow")
     c = world_course.to_course(spec, len(spec.boxes), 12)

@@ -14,11 +14,11 @@ flagged: its patch did not reach the traced loop (it found nothing to replace).
 
 Why not the profiler (``python -m pure_jax.bench.profile``): its kernel times are the devices' kernel
 time, and on 2 cores the devices' kernels overlap and one device's independent kernels run at
-once, so a kernel's share need not be what its removal saves (session 23: the far strip sums'
+once, so a kernel's share need not be what its removal saves (the far strip sums'
 kernels and the soft penalty's looked like 10 % and 4 % of the time; removing the penalty saved
 nothing). Why not one core (``taskset``): with XLA's parallel task assigner on, one device held
 to one core hardly moved with a part removed (the whole scan: 0 % on one core, 18 % on 2
-devices; docs/throughput_log.md, session 23).
+devices; docs/throughput_log.md).
 """
 from __future__ import annotations
 

@@ -4,7 +4,7 @@
 (seed 0) x 3 trials per course and mode at the node's defaults; every box is a corner box
 (within 0.9 m of an inner route vertex: inside or outside the turn) or a straight one, and
 the means per trial of touches (t), moves (m) and failures (f) are printed per place
-(docs/calibration.md, session 5). A diagnostic of the calibration, not a benchmark.
+(docs/calibration.md). A diagnostic of the calibration, not a benchmark.
 """
 from __future__ import annotations
 

@@ -106,9 +106,9 @@ def profile(batch: int, seconds: float, top: int, program: str = "loop", by: str
             wall = time.perf_counter() - t0
         times, calls = _kernel_times(d)
     # A while or conditional thunk's event spans the kernels of its body, which have events of
-    # their own (checked in a trace, session 12): counting it too would count its body twice,
-    # so loops are left out of the shares (until session 12 they were in, as "loop overhead",
-    # which made every loop's function look about twice its cost). Thunks may run
+    # their own (checked in a trace): counting it too would count its body twice, so loops
+    # are left out of the shares (counted in, as "loop overhead", they made every loop's
+    # function look about twice its cost). Thunks may run
     # concurrently, so the total can exceed the wall time.
     is_loop = lambda name: name.startswith(("while", "cond"))
     loops = sum(us for name, us in times.items() if name in where and is_loop(name))
@@ -150,7 +150,7 @@ def main(argv=None) -> int:
                     help="the closed loop (default), or the smooth objective or its gradient as bench times them")
     ap.add_argument("--by", choices=("function", "kernel"), default="function",
                     help="shares by source function (default), or kernel by kernel with its calls, mean time "
-                         "and result shape (how session 18 found layout copies)")
+                         "and result shape (which shows layout copies)")
     a = ap.parse_args(argv)
     if "jax" in sys.modules:
         raise SystemExit("pure_jax.bench.profile must set the device count before JAX is imported")

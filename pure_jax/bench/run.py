@@ -78,10 +78,10 @@ def loop_program(backend: str, batch: int, seconds: float, n_beams: int = 360):
 
 
 #: Timed calls of the closed loop after its first (compiling) one: the report gives the best.
-#: (One call read 3736 and then 3581 rider-s/s in session 23, the second after a change that
-#: ran the loop 0.87x the time in turns: one call meets a shared machine's slow spells. The
-#: other figures are bests of several calls too: the gradient's of 5. Session 25 took 5 here,
-#: after 3 in session 24: about a second more at batch 1024, 2 s.)
+#: (One call can meet a shared machine's slow spell: one read 3736 and then 3581 rider-s/s,
+#: the second after a change that ran the loop 0.87x the time in turns. The other figures are
+#: bests of several calls too: the gradient's of 5. 5 calls take about a second more than 3
+#: at batch 1024, 2 s.)
 LOOP_TIMED_CALLS = 5
 
 
@@ -250,7 +250,7 @@ def _time_in_turns(programs: dict, rounds: int) -> dict:
     """``{name: Timed}`` of each ``(fn, args)``: all compiled first, then timed in turns, one
     call of each per round. On a shared, noisy machine a slow spell then costs every program
     alike instead of the one that ran in it (timed one after another, the same programs gave a
-    gradient ratio of 6.2x in one run and 3.4x to 3.7x in the next ones, session 10)."""
+    gradient ratio of 6.2x in one run and 3.4x to 3.7x in the next ones)."""
     outs = {k: jax.block_until_ready(fn(*a)) for k, (fn, a) in programs.items()}
     samples = {k: [] for k in programs}
     for _ in range(rounds):

@@ -2,8 +2,8 @@
 
 ``python -m pure_jax.bench.trait_swap --rider 6 --donor 1 --course ZZW``: the study's rider (seed 0)
 with each trait of their profile in turn replaced by the donor rider's, 6 trials each in
-shared control at the node's defaults; prints the mean Ci and Tc per swap (docs/calibration.md,
-session 5: study rider abu06's weave). A diagnostic of the calibration, not a benchmark.
+shared control at the node's defaults; prints the mean Ci and Tc per swap (docs/calibration.md:
+study rider abu06's weave). A diagnostic of the calibration, not a benchmark.
 """
 from __future__ import annotations
 

@@ -142,7 +142,7 @@ def _deriv_scalars(pps, iz, y, tau, tau_rider, force_robot):
     (``plane.accelerations_scalars``), and only the results stacked: under ``vmap`` each
     operation is one whole-vector loop over the batch. The exact closed loop's form
     (``make_step(form="scalars")``): it ran 0.88x the loop's time, but its forward-mode tangents
-    slower, so the gradients keep :func:`_deriv` (session 23, docs/throughput_log.md)."""
+    slower, so the gradients keep :func:`_deriv` (docs/throughput_log.md)."""
     q, qd, yaw, yaw_rate, pos = y
     yaw_acc = tau[2] / iz
     cos, sin = _planes_trig_minor(q)    # the planes' cos and sin, (2, 3) each, as _deriv takes them

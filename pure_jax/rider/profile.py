@@ -33,11 +33,11 @@ Calibrated trait bases (docs/calibration.md, behaviour.py "Calibration"): prefer
 0.55 -> 0.70 m/s (completion times), jitter 2.0 Nm (exponent -1.5, spread 0.4, cap 12) ->
 0.4 Nm (-1.0, 0.3, cap 4) (riders hold a straight line), yaw_gain 0.3 (cap 1) -> 2.5
 (range 1 to 6) (riders twist the robot decisively to face the path), torso_wn 5.0 (cap 10)
--> 3.5 rad/s within [3, 4] (session 2; faster torsos set the rider's lean loop through the
-ballbot oscillating into collisions and falls, above all against shared control's
-counter-lean; slower ones could not hold a 5 cm margin; range [3, 3.5] since session 5: a
-heavy, strong, quick rider at 4.0 weaved with the node's lateral cascade), feedback_gain
-0.75 -> 0.30 (session 2; the same oscillation with a short reaction delay).
+-> 3.5 rad/s within [3, 3.5] (faster torsos set the rider's lean loop through the ballbot
+oscillating into collisions and falls, above all against shared control's counter-lean, and
+a heavy, strong, quick rider at 4.0 weaved with the node's lateral cascade; slower ones could
+not hold a 5 cm margin), feedback_gain 0.75 -> 0.30 (the same oscillation with a short
+reaction delay).
 """
 from __future__ import annotations
 

@@ -108,7 +108,7 @@ def box_distance_xy(center, half, c, s, mask, pos):
     """:func:`box_distance_trig` with the normals as their x and y components (B,) each: the
     closed loop's form. A (B, 2) normal and its product with the velocity cost a layout copy a
     tick under forward mode (the stack sets the 5 tangents inside it): without them the forward
-    gradient ran 14 % faster and the loop 4 % (``python -m pure_jax.bench.ab``, session 18)."""
+    gradient ran 14 % faster and the loop 4 % (``python -m pure_jax.bench.ab``)."""
     pos = jnp.asarray(pos, jnp.float32)
     rx = pos[0] - center[:, 0]
     ry = pos[1] - center[:, 1]
