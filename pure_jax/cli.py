@@ -141,7 +141,7 @@ def build_parser() -> argparse.ArgumentParser:
     scale = parser.add_argument_group("scale-out (any command)")
     scale.add_argument("--cpu-devices", type=int, metavar="N",
                        help="split the CPU into N JAX devices, the batch sharded over them (default: one per "
-                            "core, at most 16: measured 1.4x to 1.6x on 2 cores, see README, Throughput; 1: one device)")
+                            "core, at most 16; 1: one device; README, Throughput, has the measured gain)")
     scale.add_argument("--coordinator", metavar="HOST:PORT", help="jax.distributed coordinator address (multi-host runs)")
     scale.add_argument("--num-processes", type=int, default=1, help="number of processes in a multi-host run")
     scale.add_argument("--process-id", type=int, default=0, help="this process's id in a multi-host run")
