@@ -18,5 +18,13 @@ class InputError(ValueError):
 
     def __init__(self, source: str, field: str, problem: str):
         self.source, self.field, self.problem = str(source), str(field), str(problem)
-        where = f"{self.source}: {self.field}" if self.field else self.source
-        super().__init__(f"{where}: {self.problem}")
+        source, field, problem = (_one_line(x) for x in (self.source, self.field, self.problem))
+        where = f"{source}: {field}" if field else source
+        super().__init__(f"{where}: {problem}")
+
+
+def _one_line(text: str) -> str:
+    """``text`` with every character that is not printable (a newline, a tab, a NUL, a line
+    separator) written as its escape, so that a message stays one line whatever a file holds
+    (a parameter name with a newline in it, say)."""
+    return "".join(c if c.isprintable() else repr(c)[1:-1] for c in text)
