@@ -62,6 +62,7 @@ def _compare(cfg, course, poses, speeds, usr, odom_dir, keys):
 
 @pytest.mark.parametrize("cfg", [CFG, dataclasses.replace(CFG, scan_sigma=0.02, scan_dropout=0.05)],
                          ids=["noiseless", "noisy"])
+@pytest.mark.slow
 def test_culled_scan_leaves_the_controller_output_unchanged(cfg):
     """On the study courses at random poses, speeds and commands: the culled scan and the
     exact loop's scan of what matters of it give the controller what the full scan gives,
@@ -91,6 +92,7 @@ def test_culled_scan_leaves_the_controller_output_unchanged(cfg):
             assert np.mean(np.asarray(n_scanned)) < 0.75 * cfg.cull_boxes, name
 
 
+@pytest.mark.slow
 def test_culled_loop_matches_the_full_loop():
     """The shared 12 trials (tests/shared_runs.py: 6 s on st_narrow and zz_wide) with the
     default culls and with none."""
@@ -113,6 +115,7 @@ def test_culled_loop_matches_the_full_loop():
     assert np.mean(res["boxes_scanned"]) < 0.75 * shared_runs.LOOP.cull_boxes
 
 
+@pytest.mark.slow
 def test_cull_misses_are_counted_and_reported(capsys):
     """A cull too small for the course (4 scan boxes, 2 contact boxes in the narrow S-turn's
     corridor) cannot be exact: every trial counts such periods and run_trials says so."""
@@ -128,6 +131,7 @@ def test_cull_misses_are_counted_and_reported(capsys):
     assert trials.summarise(res)["cull_misses"] == 2
 
 
+@pytest.mark.slow
 def test_contact_selection_is_top_k_choice():
     """sim._smallest and sim._smallest_argmin (the contact boxes' selection) pick what
     ``lax.top_k(-x, k)`` picks: the same values and indices, smallest first, ties by the lower

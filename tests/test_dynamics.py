@@ -84,6 +84,8 @@ def scenarios(name):
 
 
 BACKENDS = ["reduced", "mjx"]
+#: the backends, MJX's cases in the slow tier only (its programs take tens of seconds to compile)
+BACKENDS_MJX_SLOW = ["reduced", pytest.param("mjx", marks=pytest.mark.slow)]
 
 
 # ---------------------------------------------------------------- model and parameters
@@ -124,6 +126,7 @@ def test_model_for_rider_matches_mujoco_compiler():
         np.testing.assert_allclose(np.asarray(getattr(m, f)), getattr(ref, f), rtol=1e-5, atol=1e-5, err_msg=f)
 
 
+@pytest.mark.slow
 def test_lagrangian_matches_hand_derivation():
     """The autodiff EoM of one plane equal the hand-derived mass matrix and gravity terms."""
     p = rb.plane_params(rb.rider_params(rb.nominal_rider()), 1)
@@ -147,6 +150,7 @@ def test_lagrangian_matches_hand_derivation():
     np.testing.assert_allclose(want @ qdd, q_force - dv, rtol=1e-4, atol=1e-4)
 
 
+@pytest.mark.slow
 def test_closed_form_equals_lagrangian_autodiff():
     key = jax.random.PRNGKey(0)
     for axis in (1, 0):
@@ -164,7 +168,7 @@ def test_closed_form_equals_lagrangian_autodiff():
             np.testing.assert_allclose(plane.horizontal_jacobian(p, q), jac, rtol=1e-5, atol=1e-6)
 
 
-@pytest.mark.parametrize("form", ["stacked", "scalars"])
+@pytest.mark.parametrize("form", [pytest.param("stacked", marks=pytest.mark.slow), "scalars"])
 def test_reduced_derivative_equals_lagrangian_autodiff_with_the_turning_frame(form):
     """reduced._deriv and reduced._deriv_scalars (the same equations as per-rider scalars)
     against a reference assembled from autodiff: each plane's Lagrangian accelerations (plane.accelerations_autodiff), the COMs'
@@ -274,6 +278,7 @@ def test_gains_designed_from_model():
 
 
 # ---------------------------------------------------------------- MJX vs native MuJoCo
+@pytest.mark.slow
 def test_mjx_matches_native_mujoco():
     mjx = importlib.import_module("pure_jax.quiet").import_mjx()
     m, d0 = mb.mjx_model()
@@ -302,7 +307,7 @@ def test_mjx_matches_native_mujoco():
 
 
 # ---------------------------------------------------------------- closed-loop behaviour
-@pytest.mark.parametrize("name", BACKENDS)
+@pytest.mark.parametrize("name", BACKENDS_MJX_SLOW)
 def test_balance_from_tilt(name):
     out = scenarios(name)
     for sc in ("tilt_45", "tilt_70", "tilt_norider"):
@@ -313,7 +318,7 @@ def test_balance_from_tilt(name):
         assert np.abs(out["tilt"][i, :50]).max() > 0.03, sc   # it did start tilted
 
 
-@pytest.mark.parametrize("name", BACKENDS)
+@pytest.mark.parametrize("name", BACKENDS_MJX_SLOW)
 def test_balance_after_push(name):
     out = scenarios(name)
     for sc, ax in (("push_45", 0), ("push_70", 1)):
@@ -328,7 +333,7 @@ def _step_trace(name):
     return scenarios(name)["vel"][IDX["step_55"], :, 0]
 
 
-@pytest.mark.parametrize("name", BACKENDS)
+@pytest.mark.parametrize("name", BACKENDS_MJX_SLOW)
 def test_step_response_shape(name):
     v = _step_trace(name)
     t = (np.arange(T) + 1) * DT
@@ -338,6 +343,7 @@ def test_step_response_shape(name):
     assert not scenarios(name)["fallen"][IDX["step_55"]].any()
 
 
+@pytest.mark.slow
 def test_step_response_backends_agree():
     rmse = np.sqrt(np.mean((_step_trace("reduced") - _step_trace("mjx")) ** 2))
     assert rmse <= 0.1 * 0.5, rmse
@@ -346,7 +352,7 @@ def test_step_response_backends_agree():
     assert np.sqrt(np.mean((tilt_r - tilt_m) ** 2)) < 0.1 * np.abs(tilt_r).max()
 
 
-@pytest.mark.parametrize("name", BACKENDS)
+@pytest.mark.parametrize("name", BACKENDS_MJX_SLOW)
 def test_passive_compliance(name):
     out = scenarios(name)
     i, j = IDX["lean_55"], IDX["lean_counter_55"]
@@ -360,7 +366,7 @@ def test_passive_compliance(name):
     assert out["vel"][j, -1, 0] < out["vel"][i, -1, 0] - 0.3
 
 
-@pytest.mark.parametrize("name", BACKENDS)
+@pytest.mark.parametrize("name", BACKENDS_MJX_SLOW)
 def test_fall_latched(name):
     out = scenarios(name)
     i = IDX["fall_55"]
@@ -393,7 +399,7 @@ def test_nonfinite_latches_diverged_reduced():
     np.testing.assert_array_equal(np.asarray(be.observe(s3).pos), np.asarray(o.pos))
 
 
-@pytest.mark.parametrize("name", BACKENDS)
+@pytest.mark.parametrize("name", BACKENDS_MJX_SLOW)
 def test_turning(name):
     """Yaw-rate loop: 0.8 rad/s while driving at 0.3 m/s; the robot-frame velocity turns along."""
     out = scenarios(name)
@@ -406,6 +412,7 @@ def test_turning(name):
     assert out["tilt"][i, -1, 1] > 0.0     # leans left into a left turn
 
 
+@pytest.mark.slow
 def test_turning_backends_agree():
     r, m = scenarios("reduced"), scenarios("mjx")
     i = IDX["turn_55"]
@@ -439,7 +446,7 @@ def _grad_fn(name):
     return jax.jit(primal_and_jac)
 
 
-@pytest.mark.parametrize("name", BACKENDS)
+@pytest.mark.parametrize("name", BACKENDS_MJX_SLOW)
 def test_forward_gradients_match_finite_differences(name):
     with jax.enable_x64(True):
         fn = _grad_fn(name)
@@ -455,6 +462,7 @@ def test_forward_gradients_match_finite_differences(name):
     assert np.abs(fd).max() > 1e-3
 
 
+@pytest.mark.slow
 def test_reverse_mode_reduced_matches_finite_differences():
     be_f = lambda s: dynamics.reduced_backend(lqr.scale_gains(lqr.GAINS, s))
     rider = rb.nominal_rider()

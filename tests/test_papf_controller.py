@@ -364,6 +364,7 @@ def random_scans(key, n_cases, n_beams=48):
     return r, a, usr, odom
 
 
+@pytest.mark.slow
 def test_split_equals_tick_and_static_equals_traced():
     r, a, usr, odom = random_scans(jax.random.PRNGKey(0), 64)
     st = ControllerState(jnp.ones((64, 2)))
@@ -380,6 +381,7 @@ def test_split_equals_tick_and_static_equals_traced():
 
 
 @pytest.mark.parametrize("temperature", [0.0, 0.05])
+@pytest.mark.slow
 def test_never_nan_whatever_the_scan(temperature):
     n = 256
     r, a, usr, odom = random_scans(jax.random.PRNGKey(1), n)
@@ -452,6 +454,7 @@ def test_smooth_agrees_with_exact_at_small_temperature():
     assert np.abs(np.asarray(soft.vel_cmd) - np.asarray(exact.vel_cmd)).max() > 1e-2
 
 
+@pytest.mark.slow
 def test_lean_exact_path_equals_beam_by_beam():
     """The exact hot path (strip-and-sign arrays) equals the plain beam-by-beam hard form."""
     from pure_jax.papf import controller as C
@@ -470,6 +473,7 @@ def test_lean_exact_path_equals_beam_by_beam():
         np.testing.assert_allclose(np.asarray(x), np.asarray(y), rtol=1e-6, atol=1e-6)
 
 
+@pytest.mark.slow
 def test_smooth_terms_once_per_scan_and_smooth_only_equal_the_per_tick_form():
     """prepare_scan(..., temperature) computes the smooth form's scan-only terms once; the
     ticks from it equal the ticks that compute them themselves, at a static and a traced
@@ -519,6 +523,7 @@ def _closed_loop_scans(key, n_cases, n_beams=360):
     return r, usr, odom
 
 
+@pytest.mark.slow
 def test_strip_split_matches_the_reference_node_and_falls_back_per_beam():
     """The closed loop's split strip sums (papf.controller.strip_split: far beams per tick,
     near ones from per-scan moments) against the reference node (float64, beam by beam,

@@ -83,7 +83,7 @@ CHAIN_GRAD = jax.jit(jax.grad(chain_loss))
 CHAIN_JACFWD = jax.jit(jax.jacfwd(chain_loss))
 
 
-@pytest.mark.parametrize("which", ["tick", "chain"])
+@pytest.mark.parametrize("which", ["tick", pytest.param("chain", marks=pytest.mark.slow)])
 def test_gradients_match_finite_differences(which):
     with jax.enable_x64(True):
         if which == "tick":

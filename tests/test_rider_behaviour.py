@@ -138,6 +138,7 @@ def test_straight_route_at_preferred_speed():
     assert progress[-1] == pytest.approx(pos[-1, 0], abs=0.01)
 
 
+@pytest.mark.slow
 def test_slows_before_a_sharp_turn():
     p = make_profile()
     course = make_course([[0, 0], [4, 0], [4, 4]])
@@ -156,6 +157,7 @@ def test_slows_before_a_sharp_turn():
 BOXED = make_course([[0, 0], [12, 0]], boxes=[(3.0, 0.0, 0.4, 1.0, 0.3), (1.5, 1.0, 0.4, 0.4, 0.0)])
 
 
+@pytest.mark.slow
 def test_box_ahead_slows_and_stops_short():
     p = make_profile()
     free = np.asarray(kinematic_rollout(p, STRAIGHT, 1600)[2])
@@ -178,6 +180,7 @@ def test_brake_judgement_brakes_late():
     assert speed_at(late, 2.05) > speed_at(early, 2.05) + 0.05
 
 
+@pytest.mark.slow
 def test_reaction_delay_lags_the_response():
     def t50(delay):
         p = make_profile(reaction_delay=delay)
@@ -188,6 +191,7 @@ def test_reaction_delay_lags_the_response():
     assert 0.7 * 0.5 < slow < 1.2 * 0.5
 
 
+@pytest.mark.slow
 def test_full_chain_rides_the_route():
     p = make_profile()
     course = make_course([[0, 0], [5, 0], [8, 2]])
@@ -202,6 +206,7 @@ def test_full_chain_rides_the_route():
     assert np.all(np.abs(th) < np.deg2rad(0.5 * float(p.rom_sagittal_deg)))
 
 
+@pytest.mark.slow
 def test_torque_bounded_and_finite_for_random_observations():
     pop = sample_population(jax.random.PRNGKey(5), "all", 64)
     pop = pop._replace(jitter=pop.jitter * 10.0)
@@ -241,6 +246,7 @@ def test_torque_bounded_and_finite_for_random_observations():
             assert np.all(np.isfinite(np.asarray(leaf)))
 
 
+@pytest.mark.slow
 def test_heading_point_lies_where_the_rider_means_to_ride_not_where_the_node_slowed_them():
     """Slowed to 0.1 m/s on the approach to a left turn (as shared control slows a robot that
     nears a wall), the rider still places the heading point by the speed they mean to ride

@@ -13,6 +13,7 @@ def _act(rs, course, pos, vel, fresh):
                  jax.random.PRNGKey(0), DT, fresh=fresh)[0]
 
 
+@pytest.mark.slow
 def test_look_then_hold_the_box_ahead():
     rs0 = B.init_rider(make_profile(), BOXED)
     looked = _act(rs0, BOXED, [1.0, 0.0], [0.5, 0.0], True)
@@ -35,6 +36,7 @@ def test_look_then_hold_the_box_ahead():
     assert float(traced.seen_dist) == pytest.approx(float(held.seen_dist), abs=1e-6)
 
 
+@pytest.mark.slow
 def test_nothing_ahead_stays_nothing_ahead():
     rs0 = B.init_rider(make_profile(), STRAIGHT)
     looked = _act(rs0, STRAIGHT, [1.0, 0.0], [0.5, 0.0], True)

@@ -20,6 +20,7 @@ def populations():
 
 
 @pytest.mark.parametrize("group", GROUPS)
+@pytest.mark.slow
 def test_population_matches_table_one(populations, group):
     p = populations[group]
     assert p.weight_kg.shape == (N,)
@@ -35,6 +36,7 @@ def test_population_matches_table_one(populations, group):
     assert np.all(np.isfinite(np.stack([np.asarray(v, np.float64) for v in p])))
 
 
+@pytest.mark.slow
 def test_population_correlations(populations):
     p = populations["abu"]
     c = lambda a, b: np.corrcoef(np.asarray(a), np.asarray(b))[0, 1]
@@ -51,6 +53,7 @@ def test_traits_follow_capacity(populations):
     assert float(jnp.min(a.compliance)) >= 0 and float(jnp.max(a.compliance)) <= 1
 
 
+@pytest.mark.slow
 def test_population_all_is_half_each():
     p = sample_population(jax.random.PRNGKey(3), "all", 11)
     assert p.group.shape == (11,)
@@ -148,6 +151,7 @@ def test_rider_body_and_tes_ranges(populations):
     assert float(jnp.mean(tes_ranges(populations["mwcu"]).imu_deg)) < float(jnp.mean(tes_ranges(populations["abu"]).imu_deg))
 
 
+@pytest.mark.slow
 def test_trunk_model_matches_the_physics():
     robot = pytest.importorskip("pure_jax.dynamics.robot")
     from pure_jax.rider import profile as P

@@ -70,6 +70,7 @@ def _assert_same(a, b):
         np.testing.assert_array_equal(a[k], b[k], err_msg=k)
 
 
+@pytest.mark.slow
 def test_trials_over_two_processes_of_two_devices_are_one_devices_bit_for_bit(runs):
     """12 trials, 6 a process and 1 + 1 a call between the devices: every TrialResult field of
     every trial, gathered in trial order by each process, equals what one device in one process
@@ -81,6 +82,7 @@ def test_trials_over_two_processes_of_two_devices_are_one_devices_bit_for_bit(ru
         _assert_same(trial_fields(one), trial_fields(m))
 
 
+@pytest.mark.slow
 def test_the_tuners_objective_and_gradient_over_two_processes_of_two_devices_agree_with_one(runs):
     """The tuner's 3 trials split 2 + 1 between the processes, the 2 again 1 + 1 between the
     first one's devices; every trial's terms and forward-mode gradient rows are gathered and
@@ -97,6 +99,7 @@ def test_the_tuners_objective_and_gradient_over_two_processes_of_two_devices_agr
         np.testing.assert_allclose(m["grad"], one["grad"], rtol=1e-6, atol=0, err_msg="grad")
 
 
+@pytest.mark.slow
 def test_shard_jit_is_jax_jit_on_each_device_and_inside_another_jit():
     """On a toy program (a static scale, an array, a Python number, compile options given as a
     function): each call's result is ``jax.jit``'s, on the device its argument is committed to,
@@ -106,6 +109,7 @@ def test_shard_jit_is_jax_jit_on_each_device_and_inside_another_jit():
     assert r["nested_equal"]
 
 
+@pytest.mark.slow
 def test_shard_jit_and_gather_in_two_processes():
     """The toy program in two jax.distributed processes of two devices each: every result is
     ``jax.jit``'s, and :func:`shard.gather` gives both processes both rows, in process order
@@ -117,6 +121,7 @@ def test_shard_jit_and_gather_in_two_processes():
         assert r["gathered"] == [[18.5, 66.5, 114.5], [19.5, 67.5, 115.5]]
 
 
+@pytest.mark.slow
 def test_a_trials_figures_do_not_depend_on_the_trials_beside_it():
     """What makes the device split exact: the first 2 of 840 trials alone give every figure
     the 840 give them. XLA:CPU hands a reduction of 4096 elements or more to YNNPACK, which

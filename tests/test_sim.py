@@ -24,6 +24,7 @@ def test_route_progress_by_hand():
     assert float(sim.route_progress(c, jnp.array([1.0, -0.5]))) == pytest.approx(1.0, abs=1e-5)
 
 
+@pytest.mark.slow
 def test_loop_route_progress_is_route_progress():
     """The loop's form (the route's geometry computed once per rollout, outside the program
     that reads it) gives route_progress's figures, on a study course's route and on the
@@ -66,6 +67,7 @@ def short_trials():
     return table, shared_runs.two_course_results(), again
 
 
+@pytest.mark.slow
 def test_mode_zero_passes_the_riders_command(short_trials):
     table, res, _ = short_trials
     no_sc = table.mode == sim.MODE_NO_SC
@@ -75,6 +77,7 @@ def test_mode_zero_passes_the_riders_command(short_trials):
     assert np.all(res["intrusiveness"][~no_sc] > 1e-4)  # shared control does act on these courses
 
 
+@pytest.mark.slow
 def test_loop_is_finite_moves_forward_and_is_reproducible(short_trials):
     _, res, again = short_trials
     for k, v in res.items():

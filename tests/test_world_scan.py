@@ -91,6 +91,7 @@ def test_scan_simple_geometry_and_mask():
     assert np.all(np.isfinite(r))
 
 
+@pytest.mark.slow
 def test_scan_vmaps_over_courses():
     specs = [load_course("st_wide"), load_course("zz_narrow"), generate_course(1, "doorway")]
     stacked = stack_courses(specs)
@@ -127,6 +128,7 @@ def test_all_pairs_helper_agrees():
 _scan_local = jax.jit(jax.vmap(scan_local, in_axes=(None, 0, None, None)), static_argnums=3)
 
 
+@pytest.mark.slow
 def test_scan_local_exact_below_its_radius():
     spec = load_course("st_narrow")
     c = to_course(spec, 80, 12)
@@ -158,6 +160,7 @@ def _scan_ordered_stopping_at(c, poses, stops):
     return jax.vmap(one)(poses, stops)
 
 
+@pytest.mark.slow
 def test_scan_ordered_scans_whole_chunks_until_told_to_stop():
     """Under vmap each scan stops on its own: a stop of s boxes scans the first 8 ceil(s / 8)
     (whole chunks, at most all 80), with exactly the ranges of the scan of those boxes (in the
@@ -194,6 +197,7 @@ def test_scan_gradient_is_finite():
     assert np.all(np.isfinite(np.asarray(g))) and np.any(np.asarray(g) != 0)
 
 
+@pytest.mark.slow
 def test_scan_pose_derivative_by_hand():
     """A wall face at x = 1 seen from the origin: beam a reads t = 1 / cos(yaw + a), so
     dt/dx = -1 / cos a, dt/dy = 0 and dt/dyaw = sin a / cos^2 a (yaw = 0); the closed-form
