@@ -9,9 +9,9 @@ Every figure is a ratio or a rate measured here, in this process, on this machin
 - the arithmetic limit of this loop on this machine: XLA's flop count per
   rider-second over a measured matmul peak,
 - sharded (all local devices) versus one device at the same total batch: run in a
-  subprocess with 2 CPU devices (``bench/sharding.py``),
+  subprocess with 2 CPU devices (``pure_jax/bench/sharding.py``),
 - the default tuning job's wall time and peak memory, ``pure-jax tune --group all`` in a
-  child process (``bench/tune_job.py``).
+  child process (``pure_jax/bench/tune_job.py``).
 """
 from __future__ import annotations
 
@@ -78,10 +78,10 @@ def loop_program(backend: str, batch: int, seconds: float, n_beams: int = 360):
 
 
 #: Timed calls of the closed loop after its first (compiling) one: the report gives the best.
-#: (One call read 3736 and then 3581 rider-s/s in session 23, the second after a change that
-#: ran the loop 0.87x the time in turns: one call meets a shared machine's slow spells. The
-#: other figures are bests of several calls too: the gradient's of 5. Session 25 took 5 here,
-#: after 3 in session 24: about a second more at batch 1024, 2 s.)
+#: (One call can meet a shared machine's slow spell: one read 3736 and then 3581 rider-s/s,
+#: the second after a change that ran the loop 0.87x the time in turns. The other figures are
+#: bests of several calls too: the gradient's of 5. 5 calls take about a second more than 3
+#: at batch 1024, 2 s.)
 LOOP_TIMED_CALLS = 5
 
 
@@ -250,7 +250,7 @@ def _time_in_turns(programs: dict, rounds: int) -> dict:
     """``{name: Timed}`` of each ``(fn, args)``: all compiled first, then timed in turns, one
     call of each per round. On a shared, noisy machine a slow spell then costs every program
     alike instead of the one that ran in it (timed one after another, the same programs gave a
-    gradient ratio of 6.2x in one run and 3.4x to 3.7x in the next ones, session 10)."""
+    gradient ratio of 6.2x in one run and 3.4x to 3.7x in the next ones)."""
     outs = {k: jax.block_until_ready(fn(*a)) for k, (fn, a) in programs.items()}
     samples = {k: [] for k in programs}
     for _ in range(rounds):
@@ -338,7 +338,7 @@ def matmul_peak_flops() -> float:
 
 def sharding_subprocess(batch: int, seconds: float) -> dict:
     env = dict(os.environ, XLA_FLAGS="--xla_force_host_platform_device_count=2")
-    cmd = [sys.executable, "-m", "bench.sharding", "--batch", str(batch), "--seconds", str(seconds)]
+    cmd = [sys.executable, "-m", "pure_jax.bench.sharding", "--batch", str(batch), "--seconds", str(seconds)]
     out = subprocess.run(cmd, env=env, capture_output=True, text=True, timeout=1800)
     if out.returncode != 0:
         return {"error": out.stderr.strip().splitlines()[-1] if out.stderr.strip() else "failed"}
@@ -357,7 +357,7 @@ def main(args) -> int:
               ("peak_flops", matmul_peak_flops),
               ("sharding", lambda: sharding_subprocess(args.batch, min(args.seconds, 1.0)))]
     if not args.skip_tune_job:
-        from bench.tune_job import tune_job
+        from pure_jax.bench.tune_job import tune_job
         steps.append(("tune_job", tune_job))
     for name, fn in steps:
         print(f"bench: {name} ...", file=sys.stderr, flush=True)

@@ -1,6 +1,6 @@
 """Where the closed loop's time goes: kernel time by the source function that made each kernel.
 
-``python -m bench.profile [--batch 512] [--seconds 1] [--devices 1] [--top 25] [--program loop] [--by function]``
+``python -m pure_jax.bench.profile [--batch 512] [--seconds 1] [--devices 1] [--top 25] [--program loop] [--by function]``
 
 Runs the reduced closed loop once to compile and once under ``jax.profiler`` (a Perfetto
 trace, read back here), then attributes every kernel's time to the innermost Python
@@ -86,7 +86,7 @@ def _shapes(hlo_text: str) -> dict[str, str]:
 
 def profile(batch: int, seconds: float, top: int, program: str = "loop", by: str = "function") -> None:
     import jax
-    from bench.run import gradient_programs, loop_program
+    from pure_jax.bench.run import gradient_programs, loop_program
     if program == "loop":
         from pure_jax import sim
         _, _, fn, inputs = loop_program("reduced", batch, seconds)
@@ -106,9 +106,9 @@ def profile(batch: int, seconds: float, top: int, program: str = "loop", by: str
             wall = time.perf_counter() - t0
         times, calls = _kernel_times(d)
     # A while or conditional thunk's event spans the kernels of its body, which have events of
-    # their own (checked in a trace, session 12): counting it too would count its body twice,
-    # so loops are left out of the shares (until session 12 they were in, as "loop overhead",
-    # which made every loop's function look about twice its cost). Thunks may run
+    # their own (checked in a trace): counting it too would count its body twice, so loops
+    # are left out of the shares (counted in, as "loop overhead", they made every loop's
+    # function look about twice its cost). Thunks may run
     # concurrently, so the total can exceed the wall time.
     is_loop = lambda name: name.startswith(("while", "cond"))
     loops = sum(us for name, us in times.items() if name in where and is_loop(name))
@@ -133,14 +133,14 @@ def profile(batch: int, seconds: float, top: int, program: str = "loop", by: str
 
 
 def sweep(batches, seconds: float) -> None:
-    from bench.run import closed_loop
+    from pure_jax.bench.run import closed_loop
     for b in batches:
         r = closed_loop("reduced", b, seconds)
         print(f"batch {b}: {r['rider_seconds_per_s']:.0f} rider-s/s (compile {r['compile_s']:.1f} s apart)")
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m bench.profile", description=__doc__.split("\n\n")[0])
+    ap = argparse.ArgumentParser(prog="python -m pure_jax.bench.profile", description=__doc__.split("\n\n")[0])
     ap.add_argument("--batch", type=int, default=512)
     ap.add_argument("--seconds", type=float, default=1.0)
     ap.add_argument("--devices", type=int, default=1, help="JAX CPU devices (set before JAX starts)")
@@ -150,10 +150,10 @@ def main(argv=None) -> int:
                     help="the closed loop (default), or the smooth objective or its gradient as bench times them")
     ap.add_argument("--by", choices=("function", "kernel"), default="function",
                     help="shares by source function (default), or kernel by kernel with its calls, mean time "
-                         "and result shape (how session 18 found layout copies)")
+                         "and result shape (which shows layout copies)")
     a = ap.parse_args(argv)
     if "jax" in sys.modules:
-        raise SystemExit("bench.profile must set the device count before JAX is imported")
+        raise SystemExit("pure_jax.bench.profile must set the device count before JAX is imported")
     os.environ["XLA_FLAGS"] = (os.environ.get("XLA_FLAGS", "")
                                + f" --xla_force_host_platform_device_count={a.devices}").strip()
     if a.sweep:

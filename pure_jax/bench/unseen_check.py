@@ -1,6 +1,6 @@
 """Tuned files against the node's defaults on courses and riders no tuning run ever sees.
 
-``python -m bench.unseen_check --abu tuned/abu.yaml --mwcu tuned/mwcu.yaml --json OUT.json``
+``python -m pure_jax.bench.unseen_check --abu tuned/abu.yaml --mwcu tuned/mwcu.yaml --json OUT.json``
 
 Six course shapes built here and nowhere else (an L-bend, a hairpin, a bent corridor with gates, a hall of
 free-standing pillars, a steep zigzag and a double S), at the study's path widths (0.70,
@@ -95,7 +95,7 @@ def check(group_files: dict, progress: bool = True) -> dict:
 
 def main(argv=None) -> int:
     from pure_jax.fileio import write_json
-    ap = argparse.ArgumentParser(prog="python -m bench.unseen_check", description=__doc__.split("\n\n")[0])
+    ap = argparse.ArgumentParser(prog="python -m pure_jax.bench.unseen_check", description=__doc__.split("\n\n")[0])
     ap.add_argument("--abu", help="the file tuned for able-bodied users")
     ap.add_argument("--mwcu", help="the file tuned for manual wheelchair users")
     ap.add_argument("--json", required=True)
