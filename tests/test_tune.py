@@ -39,6 +39,7 @@ def test_reparametrisation_never_leaves_the_nodes_range():
     np.testing.assert_allclose(np.asarray(back), [P.defaults()[n] for n in NAMES], rtol=1e-4)
 
 
+@pytest.mark.slow
 def test_smooth_objective_gradient_matches_central_differences():
     """Forward-mode gradient of the smooth objective over a short horizon, every tuned
     parameter, against central differences in float64 (targets.md: within 5 %, same sign)."""
@@ -85,6 +86,7 @@ def test_smooth_objective_gradient_matches_central_differences():
             assert abs(g[i] - fd) <= 0.05 * abs(fd), (n, g[i], fds[i])
 
 
+@pytest.mark.slow
 def test_smooth_value_is_the_mean_of_the_steps_smooth_terms():
     """Problem.smooth_value (bench's tuner-step ratio times it against the gradient step):
     the mean over the step's valid trials of the smooth objective, worked out here from the
@@ -104,6 +106,7 @@ def test_smooth_value_is_the_mean_of_the_steps_smooth_terms():
         problem.smooth_value(z, 0, 0.0)
 
 
+@pytest.mark.slow
 def test_resume_after_interruption_gives_the_same_parameters(tmp_path, monkeypatch):
     problem = shared_runs.tiny_problem()   # its programs, as tests/test_scale.py's reference runs them
     full = tune.run_method(problem, "es", str(tmp_path / "a"), "mwcu", resume=False, progress=False)
