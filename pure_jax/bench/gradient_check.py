@@ -1,0 +1,179 @@
+"""The smooth objective's gradient against central differences, at the tuner's settings.
+
+``python -m pure_jax.bench.gradient_check [--json OUT.json] [--seconds 50] [--temperatures 0.05 0.005]
+[--points defaults p1 p2] [--steps 0.02 0.004] [--riders 6] [--mode fwd|rev]``
+
+Builds :class:`optimise.tune.Problem` as ``pure-jax tune --group all`` does (``TuneConfig()``
+defaults but the horizon: its first training batch of 128 trials, float32, the group's
+weights, seed 0; ``--riders N`` takes N riders a step instead of 32) and at
+each point and temperature compares ``Problem.smooth_value_and_grad`` (step 0's trials) with
+central differences of ``Problem.smooth_value`` on the same trials, at two step sizes given
+as fractions of each parameter's range (``P.LIVE_PARAMS[name].lo/.hi``).
+
+Every figure is per unit of the parameter's range: ``dJ/du`` with ``u = (value - lo) / (hi -
+lo)`` (the gradient in z, the tuner's coordinates, divided by ``du/dz``). An entry is
+*steady* when its two differences agree within 10 % (relative to the larger), and *agrees*
+when the gradient is within 10 % of the smaller step's difference (or 1e-3 absolute) with
+the same sign.
+"""
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import json
+import sys
+import time
+
+import numpy as np
+
+#: The points checked: the node's defaults and two others (the tuned names only).
+POINTS = {
+    "defaults": None,
+    "p1": {"eta": 3.1, "zeta": 0.4, "epsilon": 0.90, "FB_coef": 0.8, "LR_coef": 0.9},
+    "p2": {"eta": 7.2, "zeta": 2.5, "epsilon": 0.75, "FB_coef": 0.2, "LR_coef": 1.3},
+}
+STEADY_REL = 0.10
+AGREE_REL = 0.10
+AGREE_ABS = 1e-3
+
+
+def make_problem(seconds: float = 50.0, riders: int | None = None, seed: int = 0, group: str = "all"):
+    """The tuner's Problem (``pure-jax tune --group G`` with its defaults), horizon ``seconds``;
+    ``riders``: riders per step (one trial each on each of the step's courses)."""
+    from optimise import objective, tune
+    from pure_jax import params as P
+    cfg = dataclasses.replace(tune.TuneConfig(), max_seconds=float(seconds))
+    if riders is not None:
+        cfg = dataclasses.replace(cfg, riders_per_step=int(riders), min_step_trials=1)
+    weights = objective.parse_weights("", objective.GROUP_WEIGHTS[group])
+    return tune.Problem(cfg, tune.group_sets(cfg, group, seed), P.DEFAULT_TUNED, P.defaults(), weights, seed)
+
+
+def point_values(name: str) -> dict:
+    from pure_jax import params as P
+    vals = {n: P.LIVE_PARAMS[n].default for n in P.DEFAULT_TUNED}
+    vals.update(POINTS[name] or {})
+    return vals
+
+
+def _u_to_z(u):
+    u = np.clip(np.asarray(u, np.float64), 1e-6, 1 - 1e-6)
+    return np.log(u / (1 - u))
+
+
+def check_point(problem, values: dict, temperature: float, steps=(0.02, 0.004), step: int = 0, mode: str = "fwd",
+                value_from: str = "value"):
+    """Rows (one per tuned parameter) of the gradient against central differences at ``values``.
+    ``value_from``: "value", the differences of ``Problem.smooth_value``; "grad", of the
+    objective that ``Problem.smooth_value_and_grad`` returns with its gradient (the same
+    figure: a test compiles one program instead of two)."""
+    import jax.numpy as jnp
+    from pure_jax import params as P
+    names = problem.names
+    lo = np.array([P.LIVE_PARAMS[n].lo for n in names])
+    hi = np.array([P.LIVE_PARAMS[n].hi for n in names])
+    u0 = np.array([(values[n] - P.LIVE_PARAMS[n].lo) / (P.LIVE_PARAMS[n].hi - P.LIVE_PARAMS[n].lo) for n in names])
+    z0 = _u_to_z(u0)
+    t0 = time.perf_counter()
+    if mode == "fwd":
+        value, gz, _, _ = problem.smooth_value_and_grad(jnp.asarray(z0, jnp.float32), step, temperature)
+    else:
+        value, gz = reverse_value_and_grad(problem, z0, step, temperature)
+    t_grad = time.perf_counter() - t0
+    gz = np.asarray(gz, np.float64)
+    # the gradient in u: dJ/du = dJ/dz / (du/dz), du/dz = u (1 - u) at the float32 z the tuner uses
+    zf = np.asarray(jnp.asarray(z0, jnp.float32), np.float64)
+    uf = 1.0 / (1.0 + np.exp(-zf))
+    gu = gz / (uf * (1.0 - uf))
+    rows = []
+    for i, n in enumerate(names):
+        cds = []
+        for h in steps:
+            up, dn = u0.copy(), u0.copy()
+            up[i] += h
+            dn[i] -= h
+            zu, zd = _u_to_z(up), _u_to_z(dn)
+            # the actual u the float32 z stand for (the step the objective saw)
+            uu = 1.0 / (1.0 + np.exp(-np.float64(np.float32(zu[i]))))
+            ud = 1.0 / (1.0 + np.exp(-np.float64(np.float32(zd[i]))))
+            if value_from == "grad":
+                ju = problem.smooth_value_and_grad(jnp.asarray(zu, jnp.float32), step, temperature)[0]
+                jd = problem.smooth_value_and_grad(jnp.asarray(zd, jnp.float32), step, temperature)[0]
+            else:
+                ju = problem.smooth_value(jnp.asarray(zu, jnp.float32), step, temperature)
+                jd = problem.smooth_value(jnp.asarray(zd, jnp.float32), step, temperature)
+            cds.append((ju - jd) / (uu - ud))
+        big, small = cds[0], cds[-1]
+        steady = abs(big - small) <= STEADY_REL * max(abs(big), abs(small))
+        g = float(gu[i])
+        agrees = (abs(g - small) <= AGREE_REL * abs(small) and np.sign(g) == np.sign(small)) or abs(g - small) <= AGREE_ABS
+        rows.append({"param": n, "value": float(values[n]), "grad": g, "cd": [float(c) for c in cds],
+                     "steady": bool(steady), "agrees": bool(agrees), "objective": float(value),
+                     "grad_seconds": t_grad, "range": float(hi[i] - lo[i])})
+    return rows
+
+
+def reverse_value_and_grad(problem, z0, step: int, temperature: float):
+    """The smooth objective and its gradient in z by reverse mode (:meth:`Problem.smooth_value_and_grad`
+    with ``reverse=True``: ``jax.grad`` through the fixed-length, rematerialised loop)."""
+    import jax.numpy as jnp
+    value, g, _, _ = problem.smooth_value_and_grad(jnp.asarray(z0, jnp.float32), step, temperature, reverse=True)
+    return float(value), np.asarray(g)
+
+
+def summarise(rows) -> dict:
+    n = len(rows)
+    steady = [r for r in rows if r["steady"]]
+    ok = [r for r in steady if r["agrees"]]
+    return {"entries": n, "steady": len(steady), "steady_fraction": len(steady) / max(n, 1),
+            "steady_agree": len(ok), "steady_agree_fraction": len(ok) / max(len(steady), 1),
+            "all_agree": sum(r["agrees"] for r in rows)}
+
+
+def print_table(rows, steps, file=sys.stdout):
+    h = " ".join(f"{'CD ' + format(s, 'g'):>10}" for s in steps)
+    print(f"{'point':>8} {'T':>6} {'param':>8} {'grad':>10} {h} {'steady':>6} {'agrees':>6}", file=file)
+    for r in rows:
+        cds = " ".join(f"{c:10.4f}" for c in r["cd"])
+        print(f"{r['point']:>8} {r['temperature']:6g} {r['param']:>8} {r['grad']:10.4f} {cds} "
+              f"{'yes' if r['steady'] else 'no':>6} {'yes' if r['agrees'] else 'no':>6}", file=file)
+    s = summarise(rows)
+    print(f"steady {s['steady']}/{s['entries']} ({100 * s['steady_fraction']:.0f} %), of which agree "
+          f"{s['steady_agree']}/{s['steady']} ({100 * s['steady_agree_fraction']:.0f} %); all entries agreeing "
+          f"{s['all_agree']}/{s['entries']}", file=file)
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m pure_jax.bench.gradient_check", description=__doc__.splitlines()[0])
+    ap.add_argument("--json", help="write the rows and the summary here")
+    ap.add_argument("--seconds", type=float, default=50.0, help="horizon (default 50 s, the tuner's)")
+    ap.add_argument("--riders", type=int, default=None, help="riders per step, one trial each on each of the "
+                    "step's 4 courses (default: the tuner's batch, 32 riders, 128 trials)")
+    ap.add_argument("--temperatures", type=float, nargs="+", default=[0.05, 0.005])
+    ap.add_argument("--points", nargs="+", default=list(POINTS), choices=list(POINTS))
+    ap.add_argument("--steps", type=float, nargs="+", default=[0.02, 0.004],
+                    help="central-difference steps, fractions of each parameter's range (default 0.02 0.004)")
+    ap.add_argument("--mode", choices=("fwd", "rev"), default="fwd",
+                    help="fwd: Problem.smooth_value_and_grad (jacfwd); rev: the same by reverse mode")
+    ap.add_argument("--seed", type=int, default=0)
+    args = ap.parse_args(argv)
+    problem = make_problem(args.seconds, args.riders, args.seed)
+    rows = []
+    t0 = time.perf_counter()
+    for pt in args.points:
+        for temp in args.temperatures:
+            for r in check_point(problem, point_values(pt), temp, tuple(args.steps), mode=args.mode):
+                rows.append(dict(r, point=pt, temperature=temp))
+            print(f"[{pt} T={temp:g} done, {time.perf_counter() - t0:.0f} s]", file=sys.stderr)
+    print_table(rows, args.steps)
+    if args.json:
+        from pure_jax.fileio import atomic_path
+        with atomic_path(args.json) as tmp:
+            with open(tmp, "w") as f:
+                json.dump({"seconds": args.seconds, "steps": args.steps, "mode": args.mode, "rows": rows,
+                           "summary": summarise(rows), "wall_s": time.perf_counter() - t0}, f, indent=1)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
