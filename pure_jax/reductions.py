@@ -3,7 +3,7 @@
 XLA:CPU hands a lone ``reduce`` of at least 4096 elements (operand or result) to YNNPACK,
 whose call costs about 20 us however little there is to add: at batch 512 a tick's
 reductions over 2 to 8 elements (the route's x, y; the LQR's 4 gains; the contact boxes)
-were a sixth of its time (``python -m bench.profile``, session 8). A variadic reduce, several
+were a sixth of its time (``python -m pure_jax.bench.profile``). A variadic reduce, several
 sums over the same axis in one, stays XLA's own loop, which adds them in a few
 microseconds. (Writing the sums out as chains of adds is as cheap alone, but then XLA fuses
 them into every consumer and recomputes their producers there: the loop got slower.)
@@ -67,7 +67,7 @@ def min_first(x, idx, axis: int = -1):
     or more goes to YNNPACK, about 20 us a call at batch 512). NaNs are never the least. No
     derivative (JAX has none for a generic reduce): callers stop the gradient of ``x``.
 
-    Use both results: in the smooth objective's program (``bench.run.gradient_programs``),
+    Use both results: in the smooth objective's program (``pure_jax.bench.run.gradient_programs``),
     with the last round's value unused, StableHLO's canonicaliser crashed while compiling (a
     segmentation fault in ``ReduceOpUnusedResultCanon``, jaxlib 0.10; small programs compile).
     :func:`lanes_first` ends with elementwise steps instead, whose unused results are plain
@@ -114,7 +114,7 @@ def lane_sum(rows):
     """:func:`lane_sums` of one array. Its partner, the count of its NaNs, enters the result as
     ``0 * count`` (finite, so the result is unchanged): else XLA drops the unused sum, and a
     lone reduce of 4096 elements or more goes to YNNPACK, whose order of adds depends on the
-    batch (it did for the rider's speed limits at batch 840, session 25)."""
+    batch (it did for the rider's speed limits at batch 840)."""
     total, nans = lane_sums(rows, jnp.isnan(rows).astype(rows.dtype))
     return total + 0.0 * nans
 

@@ -96,7 +96,7 @@ def _exact_loop_backend(name: str):
     """The exact closed loop's backend (a temperature of 0 known when tracing): the reduced
     model's derivative as per-rider scalars (``reduced_backend(form="scalars")``, the same
     equations: the loop ran 0.88x the time); the smooth loops and their gradients keep the
-    stacked form, whose forward-mode tangents ran faster (session 23, docs/throughput_log.md)."""
+    stacked form, whose forward-mode tangents ran faster (docs/throughput_log.md)."""
     if name == "reduced":
         from pure_jax import dynamics
         return dynamics.reduced_backend(form="scalars")
@@ -218,7 +218,7 @@ def init_loop(cfg: SimConfig, params: ControllerParams, profile, course, key) ->
 #: Box culling (closed loop only): margins of the regions that decide which boxes a scan
 #: period keeps. A period lasts scan_every / control_hz s (50 ms); its regions allow the
 #: robot's speed to rise by up to SPEED_MARGIN m/s over it (5 m/s^2; the largest rise in 128
-#: study trials was 0.094 m/s, session 6) and the robot to move by at most (speed +
+#: study trials was 0.094 m/s) and the robot to move by at most (speed +
 #: SPEED_MARGIN) times the period. The loop checks it: a period whose speed rose by more
 #: counts as a cull miss (``cull_misses``).
 SPEED_MARGIN = 0.25
@@ -235,8 +235,8 @@ CULL_MARGIN = 0.05           # m, on top of every region (plus 8 sigma of scan n
 #: 0.55 s against 0.60 s without it). XLA's own reduction loops fuse those products into the
 #: sums, but only once its ``tree_reduction_rewriter`` no longer splits each 360-beam sum into a
 #: reduce-window over 12 groups, run as a kernel of its own after the products were written out:
-#: without the rewrite the forward gradient ran 13 to 15 % faster (``python -m bench.ab``, session
-#: 18), within 2e-7 relative. The closed loop and the evaluation are about 12 % faster with
+#: without the rewrite the forward gradient ran 13 to 15 % faster (``python -m pure_jax.bench.ab``),
+#: within 2e-7 relative. The closed loop and the evaluation are about 12 % faster with
 #: YNNPACK and the same without the rewrite, so only gradient programs take these options.
 GRADIENT_CPU_COMPILER_OPTIONS = {"xla_cpu_experimental_ynn_fusion_type": "",
                                  "xla_disable_hlo_passes": "tree_reduction_rewriter"}
@@ -252,7 +252,7 @@ def gradient_compiler_options():
 #: propagation. XLA:CPU's default min and max return NaN when either operand is NaN, a
 #: compare, a NaN test and a select each; the scan's slab test takes four of them a beam-box
 #: pair. With the fast form the scan alone ran about 16 % faster and the loop at batch 1024 took
-#: 0.83 to 0.93 of the time at best (medians 0.89 to 1.00; one process, in turns, session 20,
+#: 0.83 to 0.93 of the time at best (medians 0.89 to 1.00; one process, in turns,
 #: docs/throughput_log.md), with bit-identical results: on operands that
 #: are not NaN both forms give the same value. The loop's NaNs (beams that dropped out, a state
 #: gone non-finite) are tested for (``isnan``, ``isfinite``) before any min or max reads them;
@@ -373,7 +373,7 @@ def _scan_boxes(cfg: SimConfig, params, g: _Geo, course, pose, speed):
     strip = course.box_mask & (near <= r_strip) & (in_fb | in_lr)
     score = jnp.where(strip, near - 1e4, jnp.where(course.box_mask, near, 1e5))
     # (only the indices of top_k: taking its values, or gathering by its indices here, made
-    # this selection 2.3x slower on XLA:CPU, session 11)
+    # this selection 2.3x slower on XLA:CPU)
     _, idx = jax.lax.top_k(-score, k)
     return idx, strip, jnp.where(course.box_mask, near, jnp.inf)
 
@@ -410,7 +410,7 @@ def _critical_reach(cfg: SimConfig, params, ranges):
 
 #: The scan of what matters (:func:`_scan_what_matters`) decides whether to go on from every
 #: 4th beam: a reach as safe, at most a chunk of boxes more, and 2 to 3 % off the loop at batch
-#: 1024 (one process, in turns, session 21).
+#: 1024 (one process, in turns).
 _REACH_STRIDE = 4
 
 
@@ -455,7 +455,7 @@ def _smallest(x, k: int):
     index), over :func:`reductions.lanes`' rows first: each round is one vector loop across
     the lanes and a short one over them, with nothing written back between rounds. (k rounds
     of ``argmin``, each masking the entry it took, ran the loop 1.03x slower: XLA:CPU reduces
-    along the 72 boxes one element at a time, session 24.)"""
+    along the 72 boxes one element at a time.)"""
     n = x.shape[0]
     # +inf entries (masked boxes) rank after every finite one, by index; the padding after them
     sx = jax.lax.stop_gradient(x)    # (no derivative through the choice; x[idx] has one)
@@ -474,7 +474,7 @@ def _smallest(x, k: int):
 def _smallest_argmin(x, k: int):
     """:func:`_smallest`'s choice by k rounds of ``argmin``, each masking the entry it took: the
     smooth loops' form (with :func:`_smallest` their objective and its forward gradient ran
-    1.05x to 1.09x slower, ``python -m bench.ab``, session 24)."""
+    1.05x to 1.09x slower, ``python -m pure_jax.bench.ab``)."""
     iota = jnp.arange(x.shape[0])
     # +inf entries (masked boxes) rank below the taken ones (+inf), so none is taken twice
     key = jnp.where(x == jnp.inf, jnp.finfo(x.dtype).max, x)
@@ -591,7 +591,7 @@ def _scan_period(cfg: SimConfig, params, mode, temperature, profile, course, tes
     pose = get_backend(cfg.backend).observe(s.phys)
     # (threefry: jax.random's split and normal draws, bit for bit, as one fused kernel each; the
     # CPU's lowering runs the hash as a rolled loop of 5 kernels: the loop ran 0.96x to 0.97x the
-    # time, session 25)
+    # time)
     key, k_noise, k_rider = threefry.split(s.key, 3)
     angles = world_scan.beam_angles(cfg.n_beams)[2]
     pose3 = jnp.concatenate([pose.pos, pose.yaw[None]])
@@ -748,8 +748,8 @@ def batched_rollout(cfg: SimConfig, params: ControllerParams, mode, profile, cou
     on that share, all at once. A trial's figures do not depend on which trials share its
     batch, so the results (numpy, on the host) are bit-identical to one device's. For the
     exact controller (a temperature of 0) that holds at any batch size: since its far strip
-    sums are ``reductions.lane_sums`` (session 24), 12 trials got the same figures alone and in
-    batches of 24, 96, 512 and 840 (``python -m bench.batch_dependence``; as ``jnp.sum`` they
+    sums are ``reductions.lane_sums``, 12 trials got the same figures alone and in
+    batches of 24, 96, 512 and 840 (``python -m pure_jax.bench.batch_dependence``; as ``jnp.sum`` they
     rounded otherwise in batches of 512 and 840). The smooth controller's strip sums are
     ``jnp.sum``: its results are exact while the batch and its shares are both at most 96
     trials (the tuner's) or both 512 or more. Under a trace (inside another ``jit``) it is the

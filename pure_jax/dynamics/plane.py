@@ -51,7 +51,7 @@ def trig(q):
     closed-form functions below read. The reduced model computes them once per derivative
     evaluation and passes them (``trig_q=``, :func:`pure_jax.dynamics.reduced._planes_trig`):
     XLA:CPU otherwise recomputed the sines in every element of the arrays those functions stack
-    (session 20, docs/throughput_log.md)."""
+    (docs/throughput_log.md)."""
     th, al = q[1], q[2]
     return jnp.stack([jnp.cos(th), jnp.cos(th + al), jnp.cos(al)]), jnp.stack([jnp.sin(th), jnp.sin(th + al), jnp.sin(al)])
 
@@ -224,8 +224,8 @@ def accelerations_scalars(p: PlaneParams, q, qd, tau, tau_rider, force, q_extra,
 
     Under ``vmap`` every operation is then one elementwise op over the batch, which XLA:CPU
     runs as whole-vector loops, where the stacked form's kernels index their small minor axes
-    element by element: the exact loop ran 0.88x the time with it (session 23,
-    docs/throughput_log.md). Forward-mode tangents ran slower in it (5 tangents make every
+    element by element: the exact loop ran 0.88x the time with it
+    (docs/throughput_log.md). Forward-mode tangents ran slower in it (5 tangents make every
     scalar a (5,) vector), so :func:`accelerations` stays the gradients' form.
     """
     dph, dth, dal = qd

@@ -228,7 +228,7 @@ def _far_lanes(params, ranges, c, s, idx, strip: str):
 
     (Gathering prepare_scan's three per-beam arrays instead, each padded on its own, was
     three gathers a strip that XLA fused with their whole computation over all beams: the loop
-    ran 0.99x the time this way on one core, identical, session 25.)"""
+    ran 0.99x the time this way on one core, identical.)"""
     b = _beams(params, reductions.lanes(ranges[idx], jnp.nan)[0], reductions.lanes(c[idx], 0.0)[0],
                reductions.lanes(s[idx], 0.0)[0])
     return b.r_pad, b.inv_r_pad, b.c_fb if strip == "fb" else b.s_lr
@@ -373,7 +373,7 @@ def prepare_scan(params, ranges, angles, temperature=None, split: StripSplit | N
 
     valid, r, rx, ry, r_pad, inv_r_pad, fb_strip, lr_strip, c_fb, s_lr = _beams(params, ranges, c, s)
     # the NaN count over rows of 8 lanes (the pads count as NaN): XLA's own vector loop with the
-    # test fused in, where jnp.all wrote the test out, (batch, N), for YNNPACK (session 26)
+    # test fused in, where jnp.all wrote the test out, (batch, N), for YNNPACK
     nan_rows = reductions.lanes(jnp.isnan(ranges).astype(ranges.dtype), 1.0)[0]
     empty = reductions.lane_sum(nan_rows) == nan_rows.size
 
@@ -519,7 +519,7 @@ def _strip_sums_split(sp: SplitFeatures, thr, ux, uy):
 
     The far beams come in rows of 8 lanes and add up by ``reductions.lane_sums``: the loop ran
     0.95x the time it took with ``jnp.sum`` (YNNPACK's reduce), and the order of the adds no
-    longer depends on the batch size (session 24)."""
+    longer depends on the batch size."""
     it = 1.0 / thr
 
     def far(r_pad, inv, w, u):

@@ -69,58 +69,31 @@ rider sees at its start); steps 4-6 act on the plan every control tick, :func:`t
 
 Calibration
 -----------
-Calibrated so that the simulated study (``pure-jax study``, the node's defaults) shows the
-published study's findings (targets.md; docs/calibration.md has the table and the runs):
+The constants below were set so that the simulated study (``pure-jax study``, the node's
+defaults) shows the published study's findings (targets.md); docs/calibration.md gives the
+evidence for each. In short, as the model stands:
 
-- Heading (finding 2, shared-control trials complete in similar times): with shared
-  control the node blocks lateral motion toward any wall within about 0.7 m beside the
-  robot (the left/right strip), so in the 0.7-0.9 m paths the robot only goes where it
-  faces, and a rider who rounds a corner without turning the heading gets stuck. Real
-  riders twist the robot to face the path. ``yaw_gain`` base 0.3 -> 2.5 (full twist at
-  ~0.4 rad of error; profile.TRAIT_MODEL), twist lag ``reaction_delay + 0.2`` ->
-  ``0.5 reaction_delay + 0.1`` s (a twist is a quick torso rotation, not a planned
-  lean), heading target = a point ``HEADING_LEAD`` = 0.5 m beyond the lookahead on the
-  rounded route (was the pursuit direction ``d``: it anticipates turns), ``YAW_DAMPING`` = 0.6 s (without
-  it the faster yaw loop rings at ~3 rad/s and shakes the robot sideways), and
-  ``v_align`` (``ALIGN_COS`` = 0: slow while the heading is off ``d``).
-- Session 5 (findings 2 and 4; docs/calibration.md "Session 5"): the heading point's
-  lookahead uses ``max(|v|, v_target)`` (was ``|v|``: where shared control slowed the robot at
-  a corner the point collapsed onto it and the robot stopped turning; Tc +13.6 % -> +11.3 %),
-  ``ANTICIPATION_EXTRA`` 0.6 -> 0.7 s (most no-SC touches on the narrow S-turn were on the
-  corners' outer walls: the rider turned in late; no-SC Ci 5.2 -> 3.4), and the torso bandwidth
-  cap 4.0 -> 3.5 rad/s (profile.TRAIT_MODEL: one heavy, strong, quick rider's lean loop weaved
-  with the node's lateral cascade, SC Ci 15-20 on every course). Planning at 20 Hz instead of
-  every tick moved no-SC Ci 4.9 -> 5.2 on its own.
-- Lateral precision (finding 4, no-SC Ci; session 2): pure pursuit of a carrot on the
-  polyline was replaced by the tangent of a rounded route plus a sideways correction
-  (step 2). Pursuit with a 0.5 m carrot cut every 90 degree corner by ~0.2 m and wove
-  after it (no-SC Ci ~21 per trial). ``LATERAL_GAIN`` 0.5 /s (1.2: weaves, Ci ~15; 0.3:
-  drifts), ``ANTICIPATION_EXTRA`` 0.3 -> 0.6 s (0 s: Ci x2; 1.0 s: overshoots and stalls; 0.7 s
-  since session 5),
-  corner cut from the room (``CORNER_MARGIN`` 0.12 m, at most ``CORNER_CUT_MAX`` 0.08 m:
-  wider arcs in the wide courses were taken faster and overshot to the outer wall).
-  Torso ``jitter`` base 2.0 -> 0.4 Nm, capacity exponent -1.5 -> -1.0, spread 0.4 -> 0.3,
-  cap 12 -> 4 Nm (session 1: riders on PURE hold a straight line).
-- Tight spots (findings 2 and 4; session 2): riders slow where the path leaves little room
-  (``ROOM_TIME`` 0.09 s); this is what makes the narrow S-turn the slowest course, as in
-  the paper. 0.12 s cut no-SC Ci further but made shared control on the narrow S-turn
-  30 % slower (the node slows the robot there too).
-- Stuck at corners (finding 2; session 2): a rider held up just before a corner braked for
-  the outer wall straight ahead and never went round; boxes beyond the next turn are now
-  left to the corner's own speed limit.
-- Stability (findings 1 and 2): ``torso_wn`` base 5.0 -> 3.5 rad/s, range [2, 10] -> [3, 4]
-  and ``feedback_gain`` base 0.75 -> 0.30 (profile.TRAIT_MODEL). Riders with a short
-  reaction delay and a fast torso set the lean loop through the ballbot oscillating (speed
-  overshoots to 1.4 m/s for a 0.8 m/s intent, then a crash: failures in both modes, worse
-  against shared control's counter-lean); riders with a slow torso (2-2.5 rad/s) could not
-  hold a 5 cm margin. With feedback 0.45 or 0.75 one or two riders of twenty still failed
-  most shared-control trials.
-- Completion times: ``preferred_speed`` base 0.55 -> 0.70 m/s (session 1); corners on the
-  rounded radius at ``sqrt(lat_accel rho)``.
-- Tried and rejected: ``feedback_gain`` 1.3 or ``torso_wn`` 7 rad/s (the lean loop
-  through the ballbot goes unstable), ``steering_gain`` 1.5-2 (weaves, slower), a heading
-  carrot 1.0 m beyond (the robot turns to the inner wall early: shared-control trials
-  stall), a tangent previewed 0.15 m further (cuts the inside corners).
+- Heading: with shared control the node blocks lateral motion toward any wall within about
+  0.7 m beside the robot, so in 0.7-0.9 m paths the robot only goes where it faces: riders
+  twist toward a heading point ``HEADING_LEAD`` = 0.5 m beyond the lookahead at
+  ``max(|v|, v_target)`` (it anticipates turns and does not collapse onto the robot where the
+  node slows it), ``yaw_gain`` about 2.5, twist lag ``0.5 reaction_delay + 0.1`` s,
+  ``YAW_DAMPING`` = 0.6 s (without it the yaw loop rings at about 3 rad/s), and ``v_align``
+  (``ALIGN_COS`` = 0: slow while the heading is off the path).
+- Lateral precision: the tangent of a rounded route plus a sideways correction
+  (``LATERAL_GAIN`` 0.5 /s; 1.2 weaves, 0.3 drifts) on the error predicted
+  ``ANTICIPATION_EXTRA`` = 0.7 s ahead (0 s doubles no-SC Ci, 1.0 s overshoots and stalls);
+  corners cut from the room (``CORNER_MARGIN`` 0.12 m, at most ``CORNER_CUT_MAX`` 0.08 m).
+- Tight spots: riders slow where the path leaves little room (``ROOM_TIME`` 0.09 s), which
+  makes the narrow S-turn the slowest course, as in the paper; boxes beyond the next turn
+  are left to the corner's own speed limit (else riders brake for the outer wall ahead).
+- Stability: ``torso_wn`` in [3, 4] rad/s (capped at 3.5) and ``feedback_gain`` about 0.30
+  (profile.TRAIT_MODEL): a shorter delay with a faster torso makes the lean loop through the
+  ballbot oscillate; a slower torso cannot hold a 5 cm margin. Torso ``jitter`` about 0.4 Nm.
+- Completion times: ``preferred_speed`` about 0.70 m/s; corners at ``sqrt(lat_accel rho)``.
+
+These were set by hand, run by run, on one population (seed 0); a fit with an uncertainty
+does not exist yet (docs/calibration.md, "Where model and study differ").
 """
 from __future__ import annotations
 
@@ -163,7 +136,7 @@ HEADING_LEAD = 0.5         # m: the heading point lies this far beyond the looka
 YAW_DAMPING = 0.6          # s: twist eased off per rad/s of yaw rate already under way (calibrated)
 ALIGN_COS = 0.0            # speed falls to 0 as the heading error to d reaches acos(ALIGN_COS) = 90 deg
 ANTICIPATION = 1.0         # lateral anticipation time = 1.0 reaction_delay + 0.6 s (calibrated)
-ANTICIPATION_EXTRA = 0.7   # s (calibrated: 0.3 -> 0.6 in session 2, 0.7 in session 5)
+ANTICIPATION_EXTRA = 0.7   # s (set by hand against the study: see the module's docstring)
 DEFAULT_MAX_SPEED = LIVE_PARAMS["max_speed"].default
 _TINY = 1e-9
 
@@ -205,7 +178,7 @@ def softsat(x):
 
     The fourth root as two square roots: XLA:CPU computes ``power`` one element at a time
     (about 9 ns each in the closed loop's tick, three times a tick), a square root as a vector
-    instruction; both are within an ulp or so of the root (session 25)."""
+    instruction; both are within an ulp or so of the root."""
     x = jnp.clip(x, -1e3, 1e3)  # no overflow of x^4
     return x / jnp.sqrt(jnp.sqrt(1.0 + x ** 4))
 
@@ -214,7 +187,7 @@ def _softmin(v, tau):
     # jax.nn.logsumexp's arithmetic (shift by the max, its gradient stopped). The sum is over
     # rows of 8 lanes (reductions.lane_sum): jnp.sum's YNNPACK reduce adds in an order that
     # depends on the batch size, and XLA's own reduce along the 136 limits ran one element at
-    # a time (session 25)
+    # a time
     x = -v / tau
     m = jax.lax.stop_gradient(jnp.max(x))
     m = jnp.where(jnp.isfinite(m), m, 0.0)
@@ -344,7 +317,7 @@ def plan_room(course):
     pts = jax.vmap(lambda si: _point_at(r, si)[0])(s)
     # the boxes' cos and sin once, then the points a chunk at a time: in one pass over every
     # point XLA:CPU fuses the cos and sin into the distances and computes them again for each
-    # point (128 times; 28 ms of a 1 s rollout at batch 512, session 12); a loop keeps them apart
+    # point (128 times; 28 ms of a 1 s rollout at batch 512); a loop keeps them apart
     c, sn = jnp.cos(course.box_yaw), jnp.sin(course.box_yaw)
     nearest = lambda p: jnp.min(box_distance_trig(course.box_center, course.box_half, c, sn, course.box_mask, p)[0])
     dist = jax.lax.map(jax.vmap(nearest), pts.reshape(ROOM_CHUNKS, -1, 2)).reshape(-1)
@@ -409,7 +382,7 @@ def _box_ahead(course, pos, d):
     cy, sy = jnp.cos(yaw), jnp.sin(yaw)
     rel_x, rel_y = pos[0] - c[:, 0], pos[1] - c[:, 1]
     # each box's two axes apart, as (B,) arrays: as (B, 2) stacks with a max and a min over
-    # their 2 axes (YNNPACK reductions) the loop ran 1.03x the time (session 24)
+    # their 2 axes (YNNPACK reductions) the loop ran 1.03x the time
     o = (rel_x * cy + rel_y * sy, -rel_x * sy + rel_y * cy)
     dl = (d[0] * cy + d[1] * sy, -d[0] * sy + d[1] * cy)
     grow = (h[:, 0] + w * jnp.abs(dl[1]), h[:, 1] + w * jnp.abs(dl[0]))      # |n_local| = |(-dl_y, dl_x)|

@@ -89,7 +89,7 @@ def _slab(dx, dy, cb, sb, ox, oy, hx, hy, mask, miss=jnp.inf):
     the later entry, divided out once at the end.
     """
     lx = dx * cb + dy * sb
-    ly = dy * cb - dx * sb   # (as -dx * sb + dy * cb, XLA wrote -dx out for every period: session 26)
+    ly = dy * cb - dx * sb   # (as -dx * sb + dy * cb, XLA wrote -dx out for every period)
     sx = jnp.where(lx < 0, -1.0, 1.0)
     sy = jnp.where(ly < 0, -1.0, 1.0)
     ax = jnp.maximum(jnp.abs(lx), _TINY)   # a direction parallel to a slab: a tiny size, never 0
@@ -152,7 +152,7 @@ def _stream_face(dx, dy, t, cb, sb, ox, oy, hx, hy, mask):
     :func:`_face_bits`). Only faces through the hit point come that close: a corner's two
     faces, or abutting boxes' faces in one line (the same axis: the same derivative).
 
-    Why this form (measured at batch 128, 56 boxes, session 11): carrying the range and the
+    Why this form (measured at batch 128, 56 boxes): carrying the range and the
     face's normal through the slab loop (three arrays, selects) took 4.2 ms against the plain
     scan's 1.1 ms, since XLA:CPU runs a loop of several accumulators as separate passes; one
     key through the slab arithmetic 1.5 ms; this test of the hit point, about 17 flops a box
@@ -243,7 +243,7 @@ def scan(course, pose, angles):
 def scan_trig(center, half, cos_yaw, sin_yaw, mask, pose, angles):
     """:func:`scan` from the boxes' arrays, their yaw given as its cos and sin (B,) each: the
     closed loop computes those once per rollout instead of once per scan (each box's cos and
-    sin were about 6 % of the loop's time, session 12)."""
+    sin were about 6 % of the loop's time)."""
     pose = jnp.asarray(pose, jnp.float32)
     sg = jax.lax.stop_gradient
     return _scan_pose(pose, sg(center), sg(half), sg(cos_yaw), sg(sin_yaw), sg(mask),
@@ -274,7 +274,7 @@ def scan_ordered(center, half, cos_yaw, sin_yaw, mask, pose, angles, more):
     go = lambda c: (c[0] < nc) & more(c[1], done(c[0]))
     # the first chunk outside the loop (its test is the loop's first): the scan of no box
     # (MAX_RANGE everywhere) is then a constant XLA folds into that chunk's pass, where as the
-    # loop's start it was written out, (batch, N) a period (1 % of the closed loop, session 26)
+    # loop's start it was written out, (batch, N) a period (1 % of the closed loop)
     none = (jnp.int32(0), jnp.full(dx.shape, MAX_RANGE, jnp.float32))
     first = go(none)
     start = (jnp.where(first, 1, 0).astype(jnp.int32), jnp.where(first, body(0, none[1]), none[1]))
