@@ -71,7 +71,7 @@ class TuneConfig:
     """Sizes of a tuning job, in one place. The defaults fit one group's job in 10 minutes
     on 2 CPU cores (``pure-jax bench``, ``tune_job``)."""
 
-    steps: int = 12
+    steps: int = 10
     train_riders: int = 64          # training riders (a group job); steps rotate through them ...
     train_courses: int = 8          # ... and through generated courses of sets.TRAIN_FAMILIES
     riders_per_step: int = 32
@@ -90,7 +90,7 @@ class TuneConfig:
     lr: float = 0.1                 # Adam, in z units
     temperature0: float = 0.05      # temperature of the smooth controller at step 0 (1 = 1 m, 1 M, ...) ...
     temperature1: float = 0.005     # ... and at the last step (geometric schedule toward the exact form)
-    eval_every: int = 4             # exact objective on the monitor subset, every so many steps
+    eval_every: int = 5             # exact objective on the monitor subset, every so many steps
 
     @classmethod
     def quick(cls) -> "TuneConfig":
@@ -307,13 +307,15 @@ class Problem:
 
     # -- trial batches ---------------------------------------------------------------
     def step_table(self, step: int) -> trials.TrialTable:
-        """Step ``step``'s training trials, shared control on, rider-major."""
+        """Step ``step``'s training trials, shared control on, course-major: each device's
+        share then holds whole courses, whose trials end at similar times (a batch's early exit
+        waits for its slowest trial)."""
         if step == MONITOR:
             raise ValueError("the monitor subset is a validation batch: use monitor_table()")
         rs = [(step * self.riders_per_step + j) % self.n_riders for j in range(self.riders_per_step)]
         cs = [(step * self.courses_per_step + j) % len(self.train_specs) for j in range(self.courses_per_step)]
         ks = [step * self.trials_per_step + j for j in range(self.trials_per_step)]
-        r, c, k = np.meshgrid(np.asarray(rs), np.asarray(cs), np.asarray(ks), indexing="ij")
+        c, r, k = np.meshgrid(np.asarray(cs), np.asarray(rs), np.asarray(ks), indexing="ij")
         r, c, k = r.ravel(), c.ravel(), k.ravel()
         return trials.TrialTable(r, c, k, np.full_like(r, sim.MODE_SC))
 
@@ -499,6 +501,8 @@ def run_set(tset: sets.TrialSet, labelled: dict[str, dict], desc: str, progress:
     parameter values, all on the same trials and noise keys; identical values run once.
     Returns ({label: per-trial results}, the shared-control table)."""
     table = tset.table(sim.MODE_SC) if table is None else table
+    # course-major: a chunk's trials end at similar times (its early exit waits for the slowest)
+    table = trials.TrialTable(*(np.asarray(x)[np.lexsort((table.trial, table.rider, table.course))] for x in table))
     keys = tset.keys(table)
     courses = tset.courses()
     no_sc_table = table._replace(mode=np.full_like(table.mode, sim.MODE_NO_SC))
@@ -754,6 +758,7 @@ def monitor_scorer(problem: Problem, progress: bool = False):
     full = vset.table(sim.MODE_SC)
     keep = (full.rider < problem.cfg.monitor_riders) & (full.trial == 0)
     table = trials.TrialTable(*(np.asarray(x)[keep] for x in full))
+    table = trials.TrialTable(*(np.asarray(x)[np.lexsort((table.rider, table.course))] for x in table))
     keys = vset.keys(table)
     courses = vset.courses()
     no_sc = trials.run_trials(EVAL_CFG, P.controller_params(problem.base), vset.profiles, courses,
