@@ -969,7 +969,11 @@ def pareto_front(problem: Problem, k: int, out_dir: str, stem: str, args, progre
         tc = compare.paired(vres["defaults"], vres[lab], vcl)["Tc"]["relative"]
         figs[lab] = {"Ci": f["Ci"], "Tc_relative": tc}
     pts = [(figs[f"w{i}"]["Ci"]["mean"], figs[f"w{i}"]["Tc_relative"]["mean"] or 0.0) for i in range(len(runs))]
-    front = nondominated(pts)
+    distinct = {}   # runs that ended at the same values are one file
+    for i, (_, v) in enumerate(runs):
+        distinct.setdefault(_freeze({n: v[n] for n in problem.names}), i)
+    keep = sorted(distinct.values())
+    front = [keep[j] for j in nondominated([pts[i] for i in keep])]
     tset = problem.sets[sets.TEST]
     front_files = {f"front{j}": runs[i][1] for j, i in enumerate(front)}
     tres, ttable = run_set(tset, {"defaults": problem.base, **front_files}, "pareto test", progress and _writer(),
