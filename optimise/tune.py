@@ -307,15 +307,15 @@ class Problem:
 
     # -- trial batches ---------------------------------------------------------------
     def step_table(self, step: int) -> trials.TrialTable:
-        """Step ``step``'s training trials, shared control on, course-major: each device's
-        share then holds whole courses, whose trials end at similar times (a batch's early exit
-        waits for its slowest trial)."""
+        """Step ``step``'s training trials, shared control on, rider-major: each device's share
+        holds every course of the step (the forward gradient ran 1.15x the time course-major,
+        where one device holds the longer courses)."""
         if step == MONITOR:
             raise ValueError("the monitor subset is a validation batch: use monitor_table()")
         rs = [(step * self.riders_per_step + j) % self.n_riders for j in range(self.riders_per_step)]
         cs = [(step * self.courses_per_step + j) % len(self.train_specs) for j in range(self.courses_per_step)]
         ks = [step * self.trials_per_step + j for j in range(self.trials_per_step)]
-        c, r, k = np.meshgrid(np.asarray(cs), np.asarray(rs), np.asarray(ks), indexing="ij")
+        r, c, k = np.meshgrid(np.asarray(rs), np.asarray(cs), np.asarray(ks), indexing="ij")
         r, c, k = r.ravel(), c.ravel(), k.ravel()
         return trials.TrialTable(r, c, k, np.full_like(r, sim.MODE_SC))
 
