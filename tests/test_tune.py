@@ -261,8 +261,10 @@ def test_the_quick_job_writes_a_node_file_with_its_test_claim(tmp_path, capsys):
         assert (out / name).exists(), name
     header = (out / "abu.yaml").read_text().splitlines()[1]
     assert header.startswith("# test set") and "Ci " in header and "[" in header
-    values = P.load_params(str(out / "abu.yaml"))
-    assert set(values) == set(NAMES)
+    import yaml
+    written = yaml.safe_load((out / "abu.yaml").read_text())
+    assert set(written) == set(NAMES)     # the tuned names only: the node keeps its own for the rest
+    P.validate(written)
     prov = json.loads((out / "abu.json").read_text())
     s = prov["sets"]
     assert not set(s["train"]["courses"]) & set(s["validation"]["courses"])
