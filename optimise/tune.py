@@ -171,30 +171,31 @@ def params_from_z(z, names_or_space, base: dict) -> P.ControllerParams:
     return P.ControllerParams(**full)
 
 
+def _live_items(items: Sequence[str], flag: str, form: str):
+    """(name, text after "=") of each ``NAME=...`` item of ``flag``, NAME a live parameter."""
+    for item in items or ():
+        name, eq, rest = item.partition("=")
+        name = name.strip()
+        if not eq or name not in P.LIVE_PARAMS:
+            raise InputError(flag, name or item, f"expected {form} with NAME a live parameter ({', '.join(P.LIVE_PARAMS)})")
+        yield name, rest
+
+
 def parse_fix(items: Sequence[str]) -> dict:
     """``--fix NAME=VALUE ...``: values checked against the node's ranges."""
     out = {}
-    for item in items or ():
-        name, eq, value = item.partition("=")
-        name = name.strip()
-        if not eq or name not in P.LIVE_PARAMS:
-            raise InputError("--fix", name or item, f"expected NAME=VALUE with NAME a live parameter ({', '.join(P.LIVE_PARAMS)})")
+    for name, value in _live_items(items, "--fix", "NAME=VALUE"):
         try:
-            v = float(value)
+            out[name] = float(value)
         except ValueError:
             raise InputError("--fix", name, f"not a number: {value.strip()!r}") from None
-        out[name] = v
     return P.validate(out, "--fix") if out else {}
 
 
 def parse_bounds(items: Sequence[str]) -> dict:
     """``--bounds NAME=LO:HI ...``: a narrower range for a tuned parameter, inside the node's."""
     out = {}
-    for item in items or ():
-        name, eq, rng = item.partition("=")
-        name = name.strip()
-        if not eq or name not in P.LIVE_PARAMS:
-            raise InputError("--bounds", name or item, f"expected NAME=LO:HI with NAME a live parameter ({', '.join(P.LIVE_PARAMS)})")
+    for name, rng in _live_items(items, "--bounds", "NAME=LO:HI"):
         lo_s, colon, hi_s = rng.partition(":")
         try:
             lo, hi = float(lo_s), float(hi_s)

@@ -138,12 +138,22 @@ def test_resume_after_interruption_gives_the_same_parameters(tmp_path, monkeypat
     (["--weights", "time=fast"], "--weights: time: not a number"),
     (["--weights", "speed=1"], "--weights: speed: expected NAME=VALUE"),
     (["--weights", "ci=-1"], "--weights: ci: must be a finite number >= 0"),
+    (["--fix", "eta"], "--fix: eta: expected NAME=VALUE"),
+    (["--fix", "eta=99"], "eta"),
+    (["--fix", "eta=5", "--params", "eta"], "--fix: eta: is also tuned"),
+    (["--bounds", "eta=1:30"], "--bounds: eta: [1, 30] leaves the node's range"),
+    (["--bounds", "eta=4:3"], "--bounds: eta: expected LO < HI"),
+    (["--bounds", "max_speed=0.5:0.9"], "--bounds: max_speed: is not a tuned parameter"),
+    (["--budget", "0"], "--budget: must be a positive number of minutes"),
+    (["--riders-file", "SMALL"], "cannot be split into 3 folds"),
 ])
 def test_bad_flags_and_files_are_refused_cleanly(tmp_path, capsys, argv, words):
-    riders = tmp_path / "r.csv"
-    riders.write_text("id,group,weight_kg,height_m,rom_frontal_deg,rom_sagittal_deg,rom_transverse_deg,"
-                      "moment_frontal_Nm,moment_sagittal_Nm\nr1,abu,heavy,1.7,60,55,90,100,110\n")
-    argv = [str(riders) if a == "RIDERS" else a for a in argv]
+    header = ("id,group,weight_kg,height_m,rom_frontal_deg,rom_sagittal_deg,rom_transverse_deg,"
+              "moment_frontal_Nm,moment_sagittal_Nm\n")
+    riders, small = tmp_path / "r.csv", tmp_path / "small.csv"
+    riders.write_text(header + "r1,abu,heavy,1.7,60,55,90,100,110\n")
+    small.write_text(header + "".join(f"r{i},abu,60,1.7,60,55,90,100,110\n" for i in range(5)))
+    argv = [{"RIDERS": str(riders), "SMALL": str(small)}.get(a, a) for a in argv]
     out = tmp_path / "out"
     assert cli(["tune", "--out", str(out), "--quick", *argv]) == 2
     err = capsys.readouterr().err.strip()
@@ -157,29 +167,6 @@ def test_weights_override_the_groups_defaults_by_name():
     assert (w.time, w.ci) == (2.5, 3.0)
     assert w._replace(time=base.time, ci=base.ci) == base
     assert objective.parse_weights("", base) == base
-
-
-@pytest.mark.parametrize("argv, words", [
-    (["--fix", "eta"], "--fix: eta: expected NAME=VALUE"),
-    (["--fix", "eta=99"], "eta"),
-    (["--fix", "eta=5", "--params", "eta"], "--fix: eta: is also tuned"),
-    (["--bounds", "eta=1:30"], "--bounds: eta: [1, 30] leaves the node's range"),
-    (["--bounds", "eta=4:3"], "--bounds: eta: expected LO < HI"),
-    (["--bounds", "max_speed=0.5:0.9"], "--bounds: max_speed: is not a tuned parameter"),
-    (["--budget", "0"], "--budget: must be a positive number of minutes"),
-    (["--riders-file", "SMALL"], "cannot be split into 3 folds"),
-])
-def test_bad_tuning_flags_are_refused_in_one_line(tmp_path, capsys, argv, words):
-    small = tmp_path / "small.csv"
-    small.write_text("id,group,weight_kg,height_m,rom_frontal_deg,rom_sagittal_deg,rom_transverse_deg,"
-                     "moment_frontal_Nm,moment_sagittal_Nm\n"
-                     + "".join(f"r{i},abu,60,1.7,60,55,90,100,110\n" for i in range(5)))
-    argv = [str(small) if a == "SMALL" else a for a in argv]
-    out = tmp_path / "out"
-    assert cli(["tune", "--out", str(out), "--quick", *argv]) == 2
-    err = capsys.readouterr().err.strip()
-    assert words in err and len(err.splitlines()) == 1 and "Traceback" not in err
-    assert not out.exists() or os.listdir(out) == []
 
 
 def test_bounds_and_fixed_values_hold_the_space():
