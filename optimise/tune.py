@@ -774,11 +774,20 @@ def monitor_scorer(problem: Problem, progress: bool = False):
     return score
 
 
+def _save_figure(fig, path: str) -> None:
+    """Lays out ``fig`` and writes it as a PNG atomically (whole or not at all)."""
+    import matplotlib.pyplot as plt
+    from pure_jax.fileio import atomic_path
+    fig.tight_layout()
+    with atomic_path(path, suffix=".png") as tmp:
+        fig.savefig(tmp, dpi=110, format="png")
+    plt.close(fig)
+
+
 def convergence_figure(histories: dict, path: str, n_monitor: int) -> None:
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    from pure_jax.fileio import atomic_path
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
     for method, (start, hist) in histories.items():
         pts = [(0, start)] + [(h["rider_seconds"] / 1e3, h["monitor"]) for h in hist if "monitor" in h]
@@ -788,10 +797,7 @@ def convergence_figure(histories: dict, path: str, n_monitor: int) -> None:
     ax.set_ylabel(f"exact objective, {n_monitor} validation trials")
     ax.grid(alpha=0.3)
     ax.legend()
-    fig.tight_layout()
-    with atomic_path(path, suffix=".png") as tmp:
-        fig.savefig(tmp, dpi=110, format="png")
-    plt.close(fig)
+    _save_figure(fig, path)
 
 
 def test_figure(test: dict, path: str, title: str) -> None:
@@ -800,7 +806,6 @@ def test_figure(test: dict, path: str, title: str) -> None:
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    from pure_jax.fileio import atomic_path
     blocks = list(test["blocks"])
     fig, axes = plt.subplots(1, 2, figsize=(9, 3.6))
     for ax, (metric, kind, label) in zip(axes, (("Ci", "change", "Ci change per trial"),
@@ -819,10 +824,7 @@ def test_figure(test: dict, path: str, title: str) -> None:
         ax.set_xlabel(label + ", tuned - defaults")
         ax.grid(alpha=0.3, axis="x")
     fig.suptitle(title, fontsize=10)
-    fig.tight_layout()
-    with atomic_path(path, suffix=".png") as tmp:
-        fig.savefig(tmp, dpi=110, format="png")
-    plt.close(fig)
+    _save_figure(fig, path)
 
 
 def _pooled(test: dict, metric: str, kind: str = "change") -> stats.Interval | None:
@@ -1011,7 +1013,6 @@ def pareto_figure(front: dict, figs: dict, path: str, stem: str) -> None:
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    from pure_jax.fileio import atomic_path
     fig, ax = plt.subplots(figsize=(6.4, 4.4))
     def dot(f, **kw):
         ci, tc = f["Ci"], f["Tc_relative"]
@@ -1034,10 +1035,7 @@ def pareto_figure(front: dict, figs: dict, path: str, stem: str) -> None:
     ax.set_title(f"{stem}: Ci / Tc front (blue), 95 % intervals", fontsize=10)
     ax.grid(alpha=0.3)
     ax.legend()
-    fig.tight_layout()
-    with atomic_path(path, suffix=".png") as tmp:
-        fig.savefig(tmp, dpi=110, format="png")
-    plt.close(fig)
+    _save_figure(fig, path)
 
 
 def tune_one(stem: str, group: str, job_sets: dict, args, cfg: TuneConfig, names, out_dir, base: dict,
