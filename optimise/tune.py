@@ -263,11 +263,9 @@ def describe_sets(job_sets: dict[str, sets.TrialSet], cfg: TuneConfig) -> dict:
                      "trials_per_rider_and_course": s.n_trials, "trials": s.size, "noise_stream": s.stream,
                      "intervals_over": "riders" if s.cluster_by == "rider" else "the rider's trials (one rider)",
                      "rider_ids": list(s.ids) if s.n_riders <= 40 else list(s.ids[:20]) + ["..."]}
-    out[sets.TRAIN]["trials_per_step"] = None  # filled by Problem
     return out
 
 
-MONITOR = -1  # the step index that names the monitor subset (of the validation set)
 #: What the optimisers minimise over riders: the mean objective per trial, or (risk-averse)
 #: the mean over the worst fifth of riders of each rider's mean objective (CVaR, stats.cvar).
 RISKS = ("mean", "cvar")
@@ -311,8 +309,6 @@ class Problem:
         """Step ``step``'s training trials, shared control on, rider-major: each device's share
         holds every course of the step (the forward gradient ran 1.15x the time course-major,
         where one device holds the longer courses)."""
-        if step == MONITOR:
-            raise ValueError("the monitor subset is a validation batch: use monitor_table()")
         rs = [(step * self.riders_per_step + j) % self.n_riders for j in range(self.riders_per_step)]
         cs = [(step * self.courses_per_step + j) % len(self.train_specs) for j in range(self.courses_per_step)]
         ks = [step * self.trials_per_step + j for j in range(self.trials_per_step)]
@@ -603,7 +599,7 @@ def test_report(problem: Problem, values: dict, exported: str, progress: bool = 
             "intervals_over": "riders" if tset.cluster_by == "rider" else "the rider's trials (one rider)"}
 
 
-def check_mjx(problem: Problem, values: dict, n: int, reduced_test: dict, progress: bool = True) -> dict:
+def check_mjx(problem: Problem, values: dict, n: int, progress: bool = True) -> dict:
     """``n`` test trials of the defaults and the exported values again on the MJX backend,
     paired, beside the reduced model's figures on the same trials."""
     tset = problem.sets[sets.TEST]
@@ -1056,7 +1052,7 @@ def tune_one(stem: str, group: str, job_sets: dict, args, cfg: TuneConfig, names
     tuned = candidates[chosen]
     print(f"{stem}: test set: defaults, exported file and no shared control on the same trials...", file=sys.stderr)
     test = test_report(problem, tuned, chosen, progress)
-    mjx = check_mjx(problem, tuned, args.check_mjx, test, progress) if getattr(args, "check_mjx", 0) else None
+    mjx = check_mjx(problem, tuned, args.check_mjx, progress) if getattr(args, "check_mjx", 0) else None
     pareto = pareto_front(problem, args.pareto, out_dir, stem, args, progress) if getattr(args, "pareto", 0) else None
     elapsed = time.perf_counter() - t0
     desc = describe_sets(job_sets, cfg)
