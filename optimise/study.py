@@ -11,6 +11,7 @@ import csv
 import io
 import os
 import sys
+import warnings
 
 import jax
 import jax.numpy as jnp
@@ -34,10 +35,11 @@ N_TRIALS = 3
 MODES = {"no_sc": sim.MODE_NO_SC, "sc": sim.MODE_SC}
 
 
-def study_population(seed: int, n_per_group: int):
-    """10 riders per group (seeded), abu first; returns (ids, groups, profiles)."""
+def study_population(seed: int, n_per_group: int, calib=None):
+    """10 riders per group (seeded), abu first; returns (ids, groups, profiles). ``calib``:
+    the population constants (default: the active calibration)."""
     key = jax.random.key(seed)
-    parts = [rider_profile.sample_population(jax.random.fold_in(key, g), name, n_per_group)
+    parts = [rider_profile.sample_population(jax.random.fold_in(key, g), name, n_per_group, calib)
              for g, name in enumerate(rider_profile.GROUPS)]
     profiles = jax.tree_util.tree_map(lambda *xs: jnp.concatenate(xs), *parts)
     groups = [name for name in rider_profile.GROUPS for _ in range(n_per_group)]
@@ -45,15 +47,84 @@ def study_population(seed: int, n_per_group: int):
     return ids, groups, profiles
 
 
+def study_specs():
+    return [world_course.load_course(world_course.STUDY_COURSES[c]) for c in COURSE_CODES]
+
+
+def run_protocol(values, populations, backend="reduced", progress=True, desc="study", n_trials=N_TRIALS):
+    """The protocol for several populations in one batch.
+
+    ``populations``: a list of (seed, profiles) with the same number of riders each; the
+    noise of population p's trials is that of ``pure-jax study --seed p`` (its trial keys
+    from ``key(seed)``), so one population's results are those of the one-seed study.
+    Returns (per-trial results, table over all riders, riders per population)."""
+    n = int(jax.tree_util.tree_leaves(populations[0][1])[0].shape[0])
+    profiles = jax.tree_util.tree_map(lambda *xs: jnp.concatenate(xs), *[p for _, p in populations])
+    one = trials.trial_table(n, len(COURSE_CODES), n_trials, tuple(MODES.values()))
+    keys = jnp.concatenate([trials.trial_keys(seed, one) for seed, _ in populations])
+    table = trials.TrialTable(*(np.concatenate([x + (i * n if f == "rider" else 0) for i in range(len(populations))])
+                                for f, x in zip(one._fields, one)))
+    res = trials.run_trials(sim.SimConfig(backend=backend), P.controller_params(values), profiles,
+                            world_course.stack_courses(study_specs()), table, 0, desc=desc, progress=progress,
+                            keys=keys)
+    return res, table, n
+
+
+#: The cells of Table II: (statistic, column); a column is a mode (pooled over courses) or a
+#: course (pooled over modes).
+CELLS = tuple((k, c) for k in ("Tc", "Ct", "Cm", "Ci") for c in tuple(MODES) + COURSE_CODES)
+
+
+def population_cells(res, n_riders: int, groups=None, n_trials: int = N_TRIALS) -> dict:
+    """Table II per population, from :func:`run_protocol`'s results: for each cell the mean
+    over a population's riders of each rider's mean over their trials in the cell (Tc over
+    completed trials), shape (populations,); also per course and mode ``("Ci", "STW",
+    "sc")`` and, with ``groups`` (per rider of a population, 0 abu, 1 mwcu), per group and
+    mode ``("Ci", "abu", "sc")``."""
+    shape = (-1, n_riders, len(COURSE_CODES), n_trials, len(MODES))
+    x = {k: np.asarray(res[k], np.float64).reshape(shape) for k in ("Tc", "Ct", "Cm", "Ci", "completed")}
+    x["Tc"] = np.where(x["completed"] > 0, x["Tc"], np.nan)
+
+    def cell(v, where):   # where: mask over (course, trial, mode) -> per population mean of rider means
+        with np.errstate(invalid="ignore"), warnings.catch_warnings():
+            warnings.simplefilter("ignore", RuntimeWarning)
+            per_rider = np.nanmean(np.where(where, v, np.nan), axis=(2, 3, 4))
+            return np.nanmean(per_rider, axis=1)
+    course = np.arange(len(COURSE_CODES))[:, None, None]
+    mode = np.arange(len(MODES))[None, None, :]
+    out = {}
+    for k in ("Tc", "Ct", "Cm", "Ci"):
+        for m, label in enumerate(MODES):
+            out[(k, label)] = cell(x[k], np.broadcast_to(mode == m, shape[2:]))
+            for c, code in enumerate(COURSE_CODES):
+                out[(k, code, label)] = cell(x[k], np.broadcast_to((course == c) & (mode == m), shape[2:]))
+        for c, code in enumerate(COURSE_CODES):
+            out[(k, code)] = cell(x[k], np.broadcast_to(course == c, shape[2:]))
+    if groups is not None:
+        g = np.asarray(groups)
+        for k in ("Tc", "Ci"):
+            for gi, name in enumerate(rider_profile.GROUPS):
+                for m, label in enumerate(MODES):
+                    sub = {kk: v[:, g == gi] for kk, v in x.items()}
+                    out[(k, name, label)] = cell(sub[k], np.broadcast_to(mode == m, shape[2:]))
+    return out
+
+
+def population_findings(cells: dict) -> dict[str, np.ndarray]:
+    """The four findings (as :func:`findings`) per population, from :func:`population_cells`."""
+    halved = np.all([cells[("Ci", c, "sc")] <= 0.5 * cells[("Ci", c, "no_sc")] for c in COURSE_CODES], axis=0)
+    tc = np.abs(cells[("Tc", "sc")] - cells[("Tc", "no_sc")]) / cells[("Tc", "no_sc")]
+    narrow = (cells[("Ci", "STN")] > cells[("Ci", "STW")]) & (cells[("Ci", "ZZN")] > cells[("Ci", "ZZW")])
+    no_sc = cells[("Ci", "no_sc")]
+    return {"sc_halves_ci_every_course": halved, "tc_change_within_10pct": tc <= 0.10,
+            "narrow_scores_higher_ci": narrow, "no_sc_ci_in_study_range": (no_sc >= 0.5) & (no_sc <= 4.0)}
+
+
 def run_study(values, seed=0, n_per_group=10, backend="reduced", progress=True):
     """Runs the protocol; returns (study dict, per-trial results, table, ids, groups, specs, profiles)."""
     ids, groups, profiles = study_population(seed, n_per_group)
-    specs = [world_course.load_course(world_course.STUDY_COURSES[c]) for c in COURSE_CODES]
-    courses = world_course.stack_courses(specs)
-    table = trials.trial_table(len(ids), len(specs), N_TRIALS, tuple(MODES.values()))
-    cfg = sim.SimConfig(backend=backend)
-    res = trials.run_trials(cfg, P.controller_params(values), profiles, courses, table, seed, desc="study",
-                            progress=progress)
+    specs = study_specs()
+    res, table, _ = run_protocol(values, [(seed, profiles)], backend, progress)
     group_of = np.array([rider_profile.GROUPS.index(g) for g in groups])[table.rider]
 
     def by(m):
@@ -210,10 +281,123 @@ def _draw_boxes(ax, spec):
     ax.plot(route[:, 0], route[:, 1], "k:", lw=0.8)
 
 
+def parse_seeds(text: str) -> list[int]:
+    """``"0-19"`` or ``"0,3,5-7"`` -> the seeds (InputError on anything else)."""
+    from pure_jax.errors import InputError
+    out: list[int] = []
+    try:
+        for part in text.split(","):
+            lo, _, hi = part.strip().partition("-")
+            a, b = int(lo), int(hi) if hi else int(lo)
+            if b < a or a < 0:
+                raise ValueError
+            out.extend(range(a, b + 1))
+    except ValueError:
+        raise InputError("--seeds", "", f"expected seeds like 0-19 or 0,3,5-7, got {text!r}") from None
+    if len(set(out)) != len(out):
+        raise InputError("--seeds", "", f"a seed is given twice in {text!r}")
+    return out
+
+
+def seeds_summary(cells: dict, seeds) -> dict:
+    """The multi-population report: per finding, in how many populations it holds; per cell
+    of Table II the mean over populations with its spread (SD and 2.5-97.5 % range over
+    populations) beside the paper's; the halving pooled over populations; which per-mode Tc
+    and Ci cells lie within two of the paper's SEs."""
+    fnd = population_findings(cells)
+    table = {}
+    for k, c in CELLS:
+        v = cells[(k, c)]
+        paper, se = PAPER_TABLE_II[k][c]
+        table[f"{k} {c}"] = {"mean": float(np.nanmean(v)), "sd": float(np.nanstd(v, ddof=1)) if len(v) > 1 else None,
+                             "low": float(np.nanpercentile(v, 2.5)), "high": float(np.nanpercentile(v, 97.5)),
+                             "paper": paper, "paper_se": se,
+                             "within_2se": bool(abs(np.nanmean(v) - paper) <= 2 * se)}
+    ratio = {c: float(np.nanmean(cells[("Ci", c, "sc")]) / np.nanmean(cells[("Ci", c, "no_sc")])) for c in COURSE_CODES}
+    per_mode = [f"{k} {m}" for k in ("Tc", "Ci") for m in MODES]
+    return {"populations": len(seeds), "seeds": list(seeds),
+            "findings_hold": {k: int(np.sum(v)) for k, v in fnd.items()},
+            "findings_per_population": {k: [bool(x) for x in v] for k, v in fnd.items()},
+            "table": table,
+            "pooled_sc_over_no_sc_ci": ratio, "pooled_halving_margin_met": bool(max(ratio.values()) <= 0.45),
+            "per_mode_tc_ci_within_2se": {c: table[c]["within_2se"] for c in per_mode}}
+
+
+def format_seeds(summary: dict) -> str:
+    n = summary["populations"]
+    lines = [f"Table II over {n} populations of 20 riders (480 trials each): mean over populations "
+             "[2.5-97.5 % of populations] | paper mean (SE)"]
+    for k, c in CELLS:
+        t = summary["table"][f"{k} {c}"]
+        mark = "" if t["within_2se"] else "  (outside 2 SE)"
+        lines.append(f"  {k:2s} {c:5s}  {t['mean']:6.2f} [{t['low']:6.2f}, {t['high']:6.2f}]  |  "
+                     f"{t['paper']:g} ({t['paper_se']:g}){mark}")
+    lines.append("findings, populations where each holds: " + ", ".join(
+        f"{k} {v}/{n}" for k, v in summary["findings_hold"].items()))
+    lines.append("shared control's Ci over no shared control's, pooled over populations: " + ", ".join(
+        f"{c} {r:.2f}" for c, r in summary["pooled_sc_over_no_sc_ci"].items()))
+    return "\n".join(lines)
+
+
+def fig_cells(summary: dict, path, title: str):
+    """Every Table II cell: simulated (mean and 2.5-97.5 % over populations) against the
+    paper's (mean +- 2 SE)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from pure_jax.fileio import atomic_path
+
+    fig, axes = plt.subplots(1, 4, figsize=(15, 3.8))
+    cols = tuple(MODES) + COURSE_CODES
+    for ax, k in zip(axes, ("Tc", "Ct", "Cm", "Ci")):
+        x = np.arange(len(cols))
+        t = [summary["table"][f"{k} {c}"] for c in cols]
+        ax.errorbar(x - 0.12, [r["paper"] for r in t], yerr=[2 * r["paper_se"] for r in t], fmt="s", color="k",
+                    capsize=3, label="paper (+- 2 SE)")
+        ax.errorbar(x + 0.12, [r["mean"] for r in t],
+                    yerr=[[r["mean"] - r["low"] for r in t], [r["high"] - r["mean"] for r in t]],
+                    fmt="o", color="C0", capsize=3, label="simulated (2.5-97.5 % of populations)")
+        ax.set_xticks(x, ["no S-C", "S-C"] + list(COURSE_CODES), rotation=30)
+        ax.set_title(k)
+        ax.grid(alpha=0.3)
+    axes[0].legend(fontsize=7)
+    fig.suptitle(title)
+    fig.tight_layout()
+    with atomic_path(path, suffix=".png") as tmp:
+        fig.savefig(tmp, dpi=110, format="png")
+    plt.close(fig)
+
+
+def seeds_main(args, values) -> int:
+    from pure_jax.fileio import write_json
+    from pure_jax.rider import calibration
+
+    seeds = parse_seeds(args.seeds)
+    n = args.riders * 2
+    print(f"study: {len(seeds)} populations of {n} riders, {len(seeds) * n * 24} trials on the {args.backend} "
+          "backend", file=sys.stderr)
+    pops = [(s, study_population(s, args.riders)[2]) for s in seeds]
+    groups = [rider_profile.GROUPS.index(g) for g in study_population(seeds[0], args.riders)[1]]
+    res, _, n_riders = run_protocol(values, pops, args.backend, desc="study --seeds")
+    summary = seeds_summary(population_cells(res, n_riders, groups), seeds)
+    summary.update(params=values, backend=args.backend, calibration=calibration.describe())
+    os.makedirs(args.out, exist_ok=True)
+    write_json(os.path.join(args.out, "seeds.json"), summary)
+    fig_cells(summary, os.path.join(args.out, "seeds_cells.png"),
+              f"Simulated study over {len(seeds)} populations against the paper's Table II")
+    print(format_seeds(summary))
+    print(f"wrote {args.out}/seeds.json, seeds_cells.png")
+    return 0
+
+
 def main(args) -> int:
     from pure_jax.fileio import write_json, write_text
 
+    from pure_jax.rider import calibration
+
     values = P.load_params(args.params) if args.params else P.defaults()
+    if getattr(args, "seeds", None):
+        return seeds_main(args, values)
     n = args.riders * 2 * len(COURSE_CODES) * N_TRIALS * 2
     print(f"study: {args.riders} riders per group, {n} trials on the {args.backend} backend", file=sys.stderr)
     study, res, table, ids, groups, specs, profiles = run_study(values, args.seed, args.riders, args.backend)
@@ -221,6 +405,7 @@ def main(args) -> int:
     study["params"] = values
     study["seed"] = args.seed
     study["backend"] = args.backend
+    study["calibration"] = calibration.describe()
     os.makedirs(args.out, exist_ok=True)
     write_json(os.path.join(args.out, "study.json"), study)
     write_text(os.path.join(args.out, "trials.csv"), trials_csv(res, table, ids, groups))

@@ -55,6 +55,14 @@ def _add_step_response(sub):
     p.set_defaults(handler="pure_jax.dynamics.step_response:main")
 
 
+def _add_calibration_args(p, randomise=False):
+    p.add_argument("--calibration", metavar="FILE", help="rider model calibration (YAML from pure-jax calibrate; "
+                   "default: the one shipped in the package)")
+    if randomise:
+        p.add_argument("--randomise-calibration", action="store_true", help="each rider draws the calibration's "
+                       "fitted constants from its covariance (robust to what the study leaves loose)")
+
+
 def _add_riders_args(p):
     p.add_argument("--group", choices=("abu", "mwcu", "all"), default="all", help="user group to sample riders from (default all)")
     p.add_argument("--riders", type=int, default=10, help="number of sampled riders (default 10)")
@@ -77,6 +85,7 @@ def _add_evaluate(sub):
     p.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
     p.add_argument("--backend", choices=("reduced", "mjx"), default="reduced", help="physics backend (default reduced)")
     p.add_argument("--json", required=True, help="output JSON")
+    _add_calibration_args(p, randomise=True)
     p.set_defaults(handler="optimise.evaluate:main")
 
 
@@ -87,8 +96,12 @@ def _add_study(sub):
     p.add_argument("--params", help="parameter YAML (default: the node's defaults)")
     p.add_argument("--out", required=True, help="output directory")
     p.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
+    p.add_argument("--seeds", metavar="LIST", help="the protocol on several independent populations in one batch, "
+                   "e.g. 0-19: in how many each finding holds, each cell's mean and spread over populations "
+                   "(writes seeds.json and seeds_cells.png)")
     p.add_argument("--riders", type=int, default=10, help="riders per group (default 10, as the study)")
     p.add_argument("--backend", choices=("reduced", "mjx"), default="reduced", help="physics backend (default reduced)")
+    _add_calibration_args(p)
     p.set_defaults(handler="optimise.study:main")
 
 
@@ -131,6 +144,7 @@ def _add_tune(sub):
     p.add_argument("--weights", metavar="NAME=V,...",
                    help="objective weights over the group's defaults, e.g. time=3,ci=2 (names: ci time intrusion "
                         "oscillation effort ci_per_penetration; optimise/objective.py)")
+    _add_calibration_args(p, randomise=True)
     p.set_defaults(handler="optimise.tune:main")
 
 
@@ -151,6 +165,7 @@ def _add_objective(sub):
     p.add_argument("--weights", metavar="NAME=V,...", help="objective weights over the group's defaults")
     p.add_argument("--seed", type=int, default=0, help="the tuning job's seed (default 0)")
     p.add_argument("--json", required=True, help="output JSON: values, grad, temperature, trials, nonfinite")
+    _add_calibration_args(p, randomise=False)
     p.set_defaults(handler="optimise.tune:objective_main")
 
 
@@ -221,6 +236,9 @@ def main(argv: list[str] | None = None) -> int:
 
     module_name, func_name = args.handler.split(":")
     try:
+        if hasattr(args, "calibration"):
+            from pure_jax.rider import calibration
+            calibration.use(args.calibration, getattr(args, "randomise_calibration", False))
         handler = getattr(importlib.import_module(module_name), func_name)
         return int(handler(args) or 0)
     except InputError as e:

@@ -13,7 +13,8 @@ import pytest
 
 from pure_jax.rider import (TABLE_I, RiderProfile, act, init_rider, lean_to_command,
                             sample_population, tes_ranges, trunk_model)
-from pure_jax.rider.profile import TRAIT_MODEL
+from pure_jax.rider import calibration
+from pure_jax.rider.profile import BEHAVIOUR_CONSTANTS, TRAIT_MODEL
 
 DT = 1.0 / 200.0
 BALL = 0.1143
@@ -59,7 +60,9 @@ def make_course(route, boxes=()):
 def make_profile(**over):
     """A mean ABU with every trait at its base value, deterministic."""
     f = {k: jnp.float32(v[0]) for k, v in TABLE_I["abu"].items()}
-    f.update({k: jnp.float32(v[0]) for k, v in TRAIT_MODEL.items()})
+    base = calibration.active().values
+    f.update({k: jnp.float32(getattr(base, k)) for k in TRAIT_MODEL})
+    f.update({k: jnp.float32(getattr(base, k)) for k in BEHAVIOUR_CONSTANTS})
     f["compliance"] = jnp.float32(0.6)
     f["jitter"] = jnp.float32(0.0)
     f.update({k: jnp.float32(v) for k, v in over.items()})
@@ -264,9 +267,9 @@ def test_heading_point_lies_where_the_rider_means_to_ride_not_where_the_node_slo
     # no boxes: the corner is cut by CORNER_CUT_MAX = 0.08 m, an arc of radius and tangent
     # length 0.08 / (sec 45 deg - 1) = 0.1931 m, so it ends at s = 3.1931 on the leg x = 3
     arc_half = B.CORNER_CUT_MAX / (np.sqrt(2.0) - 1.0)
-    s_h = 1.9 + B.CARROT_MIN + float(p.preview) * v_target + B.HEADING_LEAD
+    s_h = 1.9 + B.CARROT_MIN + float(p.preview) * v_target + float(p.heading_lead)
     assert s_h > 3.0 + arc_half
     want = np.array([3.0 - 1.9, s_h - 3.0])
     np.testing.assert_allclose(np.asarray(pl.heading_dir), want / np.linalg.norm(want), atol=1e-5)
     # placed by the robot's own 0.1 m/s the point would lie on the straight, dead ahead
-    assert 1.9 + B.CARROT_MIN + float(p.preview) * 0.1 + B.HEADING_LEAD < 3.0 - arc_half
+    assert 1.9 + B.CARROT_MIN + float(p.preview) * 0.1 + float(p.heading_lead) < 3.0 - arc_half

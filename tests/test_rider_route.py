@@ -50,11 +50,11 @@ def test_room_along_the_route(st_narrow):
     # the centre line of a 0.70 m path: 0.35 m to either wall, less the robot's 0.30 m
     straight = (s > 0.5) & (s < 2.5)
     np.testing.assert_allclose(room[straight], 0.05, atol=1e-3)
-    # a rider would pass it at room / ROOM_TIME at most
+    # a rider would pass it at room / room_time at most
     rs = B.RiderState(*([None] * len(B.RiderState._fields)))._replace(room_s=jnp.asarray(s), room=jnp.asarray(room))
 
     class Prof:
-        decel, brake_judgement = 0.4, 1.0
+        decel, brake_judgement, room_time = 0.4, 1.0, 0.09
     lim = np.asarray(B._room_limits(rs, jnp.float32(1.0), Prof))
     here = np.argmin(np.abs(s - 1.0))
-    assert lim[here] == pytest.approx(0.05 / B.ROOM_TIME, rel=0.05)
+    assert lim[here] == pytest.approx(0.05 / 0.09, rel=0.05)

@@ -111,11 +111,9 @@ PROGRESS_WINDOW = 0.5      # m of route searched ahead of the last progress per 
 CARROT_MIN = 0.15          # m, lookahead at standstill
 ROOM_SAMPLES = 128         # route points the rider knows the room at
 ROOM_CHUNKS = 8            # plan_room's loop over them (ROOM_SAMPLES / ROOM_CHUNKS points a pass)
-ROOM_TIME = 0.09           # s: a spot with room x beside the robot is passed at x / ROOM_TIME at most (calibrated)
 CORNER_MARGIN = 0.12      # m the rider keeps from an inside corner when rounding it (calibrated)
 CORNER_CUT_MIN, CORNER_CUT_MAX = 0.02, 0.08  # m: limits of how far inside the vertex the arc passes
 CORNER_SPEED_SCALE = 1.0   # corner speed sqrt(scale * lat_accel * rho) on the rounded radius rho
-LATERAL_GAIN = 0.5         # 1/s: sideways correction per m of predicted cross-track error (x steering_gain) (calibrated)
 LATERAL_MAX = 0.3          # m/s: the most sideways correction a rider asks for
 CORNER_PASSED = 0.2        # m past a corner before its limit starts to lift
 CORNER_RECOVERY = 4.0      # (m/s)/m: how fast the limit lifts afterwards
@@ -132,11 +130,7 @@ TORSO_DAMPING = 0.9        # damping ratio of the torso under the rider's contro
 LEAN_ROM_FRACTION = 0.9    # desired lean soft-limited to 0.9 of half the ROM
 TWIST_LAG_DELAY = 0.5      # twist lag = 0.5 reaction_delay + 0.1 s (calibrated, was reaction_delay + 0.2)
 TWIST_LAG_EXTRA = 0.1      # s
-HEADING_LEAD = 0.5         # m: the heading point lies this far beyond the lookahead (calibrated)
-YAW_DAMPING = 0.6          # s: twist eased off per rad/s of yaw rate already under way (calibrated)
 ALIGN_COS = 0.0            # speed falls to 0 as the heading error to d reaches acos(ALIGN_COS) = 90 deg
-ANTICIPATION = 1.0         # lateral anticipation time = 1.0 reaction_delay + 0.6 s (calibrated)
-ANTICIPATION_EXTRA = 0.7   # s (set by hand against the study: see the module's docstring)
 DEFAULT_MAX_SPEED = LIVE_PARAMS["max_speed"].default
 _TINY = 1e-9
 
@@ -328,7 +322,7 @@ def _room_limits(rs, s, profile):
     """Speed allowed now by the tight spots ahead (ROOM_SAMPLES,): the rider passes a spot
     with ``room`` m beside the robot at ``room / ROOM_TIME`` (at most, braking for it in
     time); spots more than a robot radius behind no longer count."""
-    v_room = jnp.maximum(rs.room, 0.0) / ROOM_TIME
+    v_room = jnp.maximum(rs.room, 0.0) / profile.room_time
     ahead = rs.room_s - s
     v = jnp.sqrt(v_room ** 2 + 2.0 * profile.decel * _relu_s(ahead) / profile.brake_judgement)
     return jnp.where(ahead > -ROBOT_RADIUS, v, 10.0)
@@ -469,12 +463,12 @@ def plan(profile: RiderProfile, rs: RiderState, obs, course, max_speed=DEFAULT_M
     # anticipation: the rider steers from where the robot will be once the correction
     # takes effect (pos + vel * t_ant, at progress s + speed * t_ant), a lead that damps
     # the delayed lateral loop
-    t_ant = ANTICIPATION * profile.reaction_delay + ANTICIPATION_EXTRA
+    t_ant = profile.reaction_delay + profile.anticipation
     s_ant = s + t_ant * speed
     ref, tangent = _reference(r, corners, s_ant)
     normal = jnp.stack([-tangent[1], tangent[0]])
     cross = reductions.sum((pos + t_ant * vel - ref) * normal)
-    v_lat = -LATERAL_MAX * softsat(profile.steering_gain * LATERAL_GAIN * cross / LATERAL_MAX)
+    v_lat = -LATERAL_MAX * softsat(profile.steering_gain * profile.lateral_gain * cross / LATERAL_MAX)
     dvec = profile.preferred_speed * tangent + v_lat * normal
     d = dvec / _norm(dvec)
 
@@ -517,7 +511,7 @@ def plan(profile: RiderProfile, rs: RiderState, obs, course, max_speed=DEFAULT_M
     # means to ride (not the speed the node has slowed them to: else the point collapses
     # onto the robot where shared control slows it at a corner, and the robot stops turning)
     heading_speed = jnp.maximum(speed, v_target)
-    carrot_h, _ = _reference(r, corners, s + CARROT_MIN + profile.preview * heading_speed + HEADING_LEAD)
+    carrot_h, _ = _reference(r, corners, s + CARROT_MIN + profile.preview * heading_speed + profile.heading_lead)
     hv = carrot_h - pos
     heading_dir = hv / _norm(hv)
 
@@ -577,7 +571,7 @@ def tick(profile: RiderProfile, rs: RiderState, pl: Plan, obs, draw, dt):
     h = jnp.stack([jnp.cos(yaw), jnp.sin(yaw)])
     hd = pl.heading_dir
     e = jnp.arctan2(h[0] * hd[1] - h[1] * hd[0], reductions.sum(h * hd))
-    az = softsat(profile.yaw_gain * e - YAW_DAMPING * jnp.asarray(obs.yaw_rate, jnp.float32))
+    az = softsat(profile.yaw_gain * e - profile.yaw_damping * jnp.asarray(obs.yaw_rate, jnp.float32))
     twist_target = -az * jnp.where(az > 0, pl.yaw_ranges[0], pl.yaw_ranges[1])
     beta = 1.0 - jnp.exp(-dt / (TWIST_LAG_DELAY * profile.reaction_delay + TWIST_LAG_EXTRA))
     twist = rs.twist + beta * (twist_target - rs.twist)

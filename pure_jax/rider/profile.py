@@ -53,6 +53,7 @@ import numpy as np
 
 from pure_jax.errors import InputError
 from pure_jax.params import LIVE_PARAMS
+from pure_jax.rider import calibration
 
 GROUPS = ("abu", "mwcu")
 PAYLOAD_LIMIT_KG = 70.0
@@ -113,22 +114,27 @@ CORRELATION = np.array([
 ])
 _CHOL = np.linalg.cholesky(CORRELATION)
 
-# Trait model: name -> (base, capacity exponent a, random log-SD s, lo, hi).
+# Trait model: name -> (capacity exponent a, random log-SD s, lo, hi); each rider's trait is
+# clip(base * exp(a c + s z), lo, hi) with the base from the calibration (calibration.py).
 TRAIT_MODEL = {
-    "preferred_speed": (0.70, 0.25, 0.15, 0.25, 1.0),   # m/s (calibrated, was 0.55)
-    "reaction_delay": (0.25, -0.50, 0.25, 0.10, 0.60),  # s
-    "brake_judgement": (0.85, 0.20, 0.20, 0.40, 1.50),  # judged / true braking distance
-    "steering_gain": (1.00, 0.00, 0.25, 0.50, 2.00),    # cross-track weight of the pursuit
-    "preview": (1.00, 0.20, 0.20, 0.40, 2.00),          # s of lookahead at current speed
-    "jitter": (0.40, -1.00, 0.30, 0.30, 4.0),           # Nm, OU torso torque noise SD (calibrated, was 2.0, -1.5, 0.4, 0.3, 12)
-    "decel": (0.40, 0.30, 0.20, 0.15, 1.00),            # m/s^2 comfortable braking
-    "lat_accel": (0.35, 0.30, 0.20, 0.15, 1.00),        # m/s^2 comfortable in turns
-    "torso_wn": (3.50, 0.30, 0.15, 3.00, 3.50),         # rad/s torso PD bandwidth (calibrated, was 5.0, cap 10, then 5, then 4)
-    "feedback_gain": (0.30, 0.00, 0.20, 0.10, 2.00),    # lean per unit velocity error (calibrated, was 0.75, lo 0.25)
-    "yaw_gain": (2.50, 0.00, 0.20, 1.00, 6.00),         # |az| per rad of heading error (calibrated, was 0.3, hi 1)
+    "preferred_speed": (0.25, 0.15, 0.25, 1.0),   # m/s
+    "reaction_delay": (-0.50, 0.25, 0.10, 0.60),  # s
+    "brake_judgement": (0.20, 0.20, 0.40, 1.50),  # judged / true braking distance
+    "steering_gain": (0.00, 0.25, 0.50, 2.00),    # cross-track weight of the pursuit
+    "preview": (0.20, 0.20, 0.40, 2.00),          # s of lookahead at current speed
+    "jitter": (-1.00, 0.30, 0.30, 4.0),           # Nm, OU torso torque noise SD
+    "decel": (0.30, 0.20, 0.15, 1.00),            # m/s^2 comfortable braking
+    "lat_accel": (0.30, 0.20, 0.15, 1.00),        # m/s^2 comfortable in turns
+    "torso_wn": (0.30, 0.15, None, None),         # rad/s torso PD bandwidth, within [torso_wn_min, torso_wn_max]
+    "feedback_gain": (0.00, 0.20, 0.10, 2.00),    # lean per unit velocity error
+    "yaw_gain": (0.00, 0.20, 1.00, 6.00),         # |az| per rad of heading error
 }
-COMPLIANCE_MODEL = (0.4, 1.0, 0.8)  # sigmoid(b + a c + s z)
+COMPLIANCE_MODEL = (1.0, 0.8)  # compliance = sigmoid(b + a c + s z), b from the calibration
+#: Population constants of the behaviour itself, carried per rider in the profile so that a
+#: batch may mix calibrations (a fit's candidates, randomised riders) in one compiled loop.
+BEHAVIOUR_CONSTANTS = ("anticipation", "heading_lead", "room_time", "lateral_gain", "yaw_damping")
 TRAIT_FIELDS = tuple(TRAIT_MODEL) + ("compliance",)
+CALIBRATION_TAG = 7   # key fold of a rider's own draw of the calibration (randomised riders)
 _ABU_REF = {k: v[0] for k, v in TABLE_I["abu"].items()}
 
 
@@ -155,6 +161,11 @@ class RiderProfile(NamedTuple):
     torso_wn: Any            # rad/s, bandwidth of the rider's torso PD control
     feedback_gain: Any       # extra lean per unit of (intent - actual) / max_speed
     yaw_gain: Any            # twist command (fraction of full) per rad of heading error
+    anticipation: Any        # s the rider predicts the cross-track error beyond the reaction delay
+    heading_lead: Any        # m the heading point lies beyond the lookahead
+    room_time: Any           # s: a spot with room x beside the robot is passed at x / room_time at most
+    lateral_gain: Any        # 1/s sideways correction per m of predicted cross-track error
+    yaw_damping: Any         # s: twist eased off per rad/s of yaw rate under way
 
 
 def trunk_capacity(anthro: dict[str, Any]) -> Any:
@@ -166,16 +177,32 @@ def trunk_capacity(anthro: dict[str, Any]) -> Any:
     return 0.5 * rom + 0.5 * mom
 
 
-def derive_traits(key, anthro: dict[str, Any]) -> dict[str, Any]:
-    """Behaviour traits from anthropometrics (arrays of one shape) and per-rider noise."""
+def derive_traits(key, anthro: dict[str, Any], calib=None) -> dict[str, Any]:
+    """Behaviour traits from anthropometrics (arrays of one shape) and per-rider noise.
+
+    ``calib``: a :class:`~pure_jax.rider.calibration.Calibration` (floats, or arrays of
+    the anthropometrics' shape); None draws with the active calibration, each rider its
+    own constants when it is randomised (:func:`pure_jax.rider.calibration.use`)."""
     c = trunk_capacity(anthro)
     shape = jnp.shape(c)
+    if calib is None:
+        f = calibration.active()
+        if calibration.randomised():
+            n = int(np.prod(shape))
+            drawn = calibration.draw(jax.random.fold_in(key, CALIBRATION_TAG), f, n)
+            calib = jax.tree.map(lambda x: jnp.reshape(x, shape), drawn)
+        else:
+            calib = f.values
     z = jax.random.normal(key, (len(TRAIT_FIELDS),) + shape, jnp.float32)
     out = {}
-    for i, (name, (base, a, s, lo, hi)) in enumerate(TRAIT_MODEL.items()):
-        out[name] = jnp.clip(base * jnp.exp(a * c + s * z[i]), lo, hi).astype(jnp.float32)
-    b, a, s = COMPLIANCE_MODEL
-    out["compliance"] = jax.nn.sigmoid(b + a * c + s * z[-1]).astype(jnp.float32)
+    for i, (name, (a, s, lo, hi)) in enumerate(TRAIT_MODEL.items()):
+        lo = calib.torso_wn_min if lo is None else lo
+        hi = calib.torso_wn_max if hi is None else hi
+        out[name] = jnp.clip(getattr(calib, name) * jnp.exp(a * c + s * z[i]), lo, hi).astype(jnp.float32)
+    a, s = COMPLIANCE_MODEL
+    out["compliance"] = jax.nn.sigmoid(calib.compliance + a * c + s * z[-1]).astype(jnp.float32)
+    for name in BEHAVIOUR_CONSTANTS:
+        out[name] = jnp.broadcast_to(jnp.asarray(getattr(calib, name), jnp.float32), shape)
     return out
 
 
@@ -224,7 +251,7 @@ def _marginals(group: str):
 _MARGINALS = {g: _marginals(g) for g in GROUPS}
 
 
-def _sample_group(key, group: str, n: int) -> RiderProfile:
+def _sample_group(key, group: str, n: int, calib=None) -> RiderProfile:
     k_anthro, k_traits = jax.random.split(key)
     m = _MARGINALS[group]
     mu, sd, lo, hi = (jnp.asarray(m[:, i], jnp.float32) for i in range(4))
@@ -235,21 +262,23 @@ def _sample_group(key, group: str, n: int) -> RiderProfile:
     p = jnp.clip(plo + u * (phi - plo), 1e-6, 1 - 1e-6)
     x = jnp.clip(mu + sd * jax.scipy.special.ndtri(p), lo, hi)
     anthro = {name: x[:, i] for i, name in enumerate(_ORDER)}
-    traits = derive_traits(k_traits, anthro)
+    traits = derive_traits(k_traits, anthro, calib)
     return _make_profile(jnp.full((n,), GROUPS.index(group), jnp.int32), anthro, traits)
 
 
-def sample_population(key, group: str, n: int) -> RiderProfile:
-    """``n`` riders of ``group`` ("abu", "mwcu", or "all" = half each, abu first)."""
+def sample_population(key, group: str, n: int, calib=None) -> RiderProfile:
+    """``n`` riders of ``group`` ("abu", "mwcu", or "all" = half each, abu first), with the
+    population constants ``calib`` (None: the active calibration, :func:`derive_traits`).
+    The same key draws the same anthropometrics and trait noise whatever ``calib``."""
     n = int(n)
     if group == "all":
         ka, km = jax.random.split(key)
-        a = _sample_group(ka, "abu", (n + 1) // 2)
-        b = _sample_group(km, "mwcu", n // 2)
+        a = _sample_group(ka, "abu", (n + 1) // 2, calib)
+        b = _sample_group(km, "mwcu", n // 2, calib)
         return jax.tree.map(lambda x, y: jnp.concatenate([x, y]), a, b)
     if group not in GROUPS:
         raise InputError("--group", "group", f"unknown group {group!r} (expected abu, mwcu or all)")
-    return _sample_group(key, group, n)
+    return _sample_group(key, group, n, calib)
 
 
 # ---------------------------------------------------------------- rider file
