@@ -105,6 +105,25 @@ def _add_study(sub):
     p.set_defaults(handler="optimise.study:main")
 
 
+def _add_calibrate(sub):
+    p = sub.add_parser("calibrate", help="fit the rider model's population constants to the published study",
+                       description="Fits the rider model's population constants to the paper's Table II and text "
+                                   "findings (simulated over several populations), with their covariance, "
+                                   "identifiability and a leave-one-course-out check; writes CALIB.yaml (loadable "
+                                   "with --calibration) and CALIB_cells.png.")
+    p.add_argument("--out", required=True, help="output calibration YAML")
+    p.add_argument("--fit", nargs="+", metavar="NAME", help="constants to fit (default: preferred_speed lat_accel "
+                   "room_time anticipation reaction_delay torso_wn heading_lead lateral_gain)")
+    p.add_argument("--quick", action="store_true", help="three constants, one population, one iteration (a smoke "
+                   "test, about 2 minutes)")
+    p.add_argument("--populations", type=int, help="populations of 20 riders the simulated cells average over")
+    p.add_argument("--iterations", type=int, help="Levenberg-Marquardt iterations")
+    p.add_argument("--target", help="fit to this table instead of the paper's (YAML: stat -> column -> [mean, se])")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    _add_calibration_args(p)
+    p.set_defaults(handler="optimise.calibrate:main")
+
+
 def _add_tune(sub):
     p = sub.add_parser("tune", help="tune the shared controller per user group or per rider",
                        description="Tunes the controller's parameters on simulated training trials, chooses what to "
@@ -207,7 +226,7 @@ def build_parser() -> argparse.ArgumentParser:
     scale.add_argument("--num-processes", type=int, default=1, help="number of processes in a multi-host run")
     scale.add_argument("--process-id", type=int, default=0, help="this process's id in a multi-host run")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
-    for add in (_add_tune, _add_objective, _add_evaluate, _add_study, _add_replay, _add_scan, _add_courses, _add_step_response, _add_bench):
+    for add in (_add_tune, _add_calibrate, _add_objective, _add_evaluate, _add_study, _add_replay, _add_scan, _add_courses, _add_step_response, _add_bench):
         add(sub)
     return parser
 

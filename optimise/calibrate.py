@@ -1,0 +1,402 @@
+"""`pure-jax calibrate`: the rider model's population constants fitted to the published study.
+
+What is fitted: the constants named in ``--fit`` (:data:`FIT_DEFAULT`), each within its
+declared range (:data:`pure_jax.rider.calibration.CONSTANTS`); the others stay at the
+starting calibration's values.
+
+To what: the cells of the paper's Table II (:data:`optimise.study.PAPER_TABLE_II`: Tc,
+Ct, Cm and Ci for each mode pooled over courses and for each course pooled over modes),
+each residual ``(simulated - paper) / max(SE, 0.05)``, plus the paper's text findings as
+residuals of the same scale: shared control halves Ci on every course (``relu(ratio -
+0.5) / 0.05`` per course, the ratio of shared control's Ci to no shared control's) and no
+significant difference between the groups (``(abu - mwcu) / (2 SE)`` for Tc and Ci in each
+mode: a group holds half the riders, so the SE of a difference of group means is about
+twice the pooled cell's).
+
+The simulated side: the study's protocol (:func:`optimise.study.run_protocol`) on
+``populations`` populations of 20 riders drawn at study seeds ``POPULATION_SEED + p``
+(seeds no other command uses by default), one trial per rider, course and mode (a cell is
+a mean over riders, so more riders serve it better than more trials of the same rider).
+Every candidate constant vector meets the same riders' anthropometrics, trait noise and
+trial noise (common random numbers), so differences between candidates are the
+constants', and finite differences are smooth enough to take.
+
+How: Levenberg-Marquardt on the weighted residuals, its Jacobian by forward differences
+(a step of ``step`` of each constant's range) in one batch with every trial step
+(several damping values, also one batch). A least-squares fit of 36 residuals in 8
+unknowns converges in a handful of iterations of k + 1 + 4 batched evaluations, where
+CMA-ES would need hundreds of evaluations of an objective this noisy; the Jacobian gives
+the uncertainty too.
+
+Uncertainty: the Gauss-Newton covariance ``(J^T J + Lambda)^-1`` at the fit, with
+``Lambda`` the precision of a uniform prior over each declared range (SD = range /
+sqrt(12)), so a constant the study does not inform keeps about its prior SD. A constant
+is *identified* when the study shrinks its SD to at most half the prior's.
+
+Validation the fit did not see: leave one course out; the fit's linearisation (the
+Jacobian at the full fit) refitted to the other three courses' own cells only, and the
+left-out course's pooled Ci and Tc simulated at that refit, with an interval (simulation
+over populations and the refit's uncertainty propagated through the Jacobian).
+"""
+from __future__ import annotations
+
+import dataclasses
+import datetime
+import os
+import platform
+import subprocess
+import sys
+import time
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+from scipy import stats as sps
+from tqdm.auto import tqdm
+
+from optimise import study
+from pure_jax import params as P
+from pure_jax.errors import InputError
+from pure_jax.rider import calibration, profile as rider_profile
+
+#: The constants fitted by default, and by ``--quick``.
+FIT_DEFAULT = ("preferred_speed", "lat_accel", "room_time", "anticipation", "reaction_delay", "torso_wn",
+               "heading_lead", "lateral_gain")
+FIT_QUICK = ("preferred_speed", "anticipation", "room_time")
+POPULATION_SEED = 7_000_000
+SE_FLOOR = 0.05
+HALVING_SCALE = 0.05
+DAMPING = (0.01, 0.1, 1.0, 10.0)
+COURSE_STATS = ("Tc", "Ct", "Cm", "Ci")
+MIN_TRIALS = 512   # one chunk of trials_run's batches on two devices
+
+
+@dataclasses.dataclass(frozen=True)
+class CalibrateConfig:
+    names: tuple = FIT_DEFAULT
+    populations: int = 4          # populations of 2 x riders the simulated cells average over
+    riders: int = 10              # per group and population
+    trials: int = 1               # per rider, course and mode
+    iterations: int = 4           # Levenberg-Marquardt iterations
+    step: float = 0.08            # finite-difference step, share of each constant's range
+
+    @classmethod
+    def quick(cls, names=FIT_QUICK):
+        return cls(names=tuple(names), populations=1, riders=10, trials=1, iterations=1, step=0.1)
+
+
+# ---------------------------------------------------------------- the simulated cells
+class Simulator:
+    """Scores batches of constant vectors on the fit's fixed populations (common random numbers)."""
+
+    def __init__(self, cfg: CalibrateConfig, start: calibration.Calibration, values, backend="reduced",
+                 progress=True):
+        self.cfg, self.start, self.values, self.backend, self.progress = cfg, start, values, backend, progress
+        self.groups = [rider_profile.GROUPS.index(g) for g in study.study_population(0, cfg.riders)[1]]
+        self.evaluations = 0
+        self.trials = 0
+
+    def cells(self, thetas: np.ndarray) -> list[dict]:
+        """Per candidate (rows of ``thetas``, constants ``cfg.names``): Table II cells, each an
+        array over the fit's populations."""
+        cfg = self.cfg
+        thetas = np.atleast_2d(thetas)
+        k = len(thetas)
+        per_candidate = cfg.populations * 2 * cfg.riders * len(study.COURSE_CODES) * len(study.MODES) * cfg.trials
+        # at least one full chunk of trials a call, so every call runs the one compiled shape
+        pad = max(k, -(-MIN_TRIALS // per_candidate))
+        rows = np.vstack([thetas, np.repeat(thetas[-1:], pad - k, axis=0)])
+        pops = []
+        for theta in rows:
+            calib = calibration.with_values(self.start, cfg.names, jnp.asarray(theta, jnp.float32))
+            for p in range(cfg.populations):
+                seed = POPULATION_SEED + p
+                pops.append((seed, study.study_population(seed, cfg.riders, calib)[2]))
+        res, _, n = study.run_protocol(self.values, pops, self.backend, self.progress, "calibrate",
+                                       n_trials=cfg.trials)
+        self.evaluations += k
+        self.trials += k * per_candidate
+        c = study.population_cells(res, n, self.groups, cfg.trials)
+        return [{key: v.reshape(pad, cfg.populations)[i] for key, v in c.items()} for i in range(k)]
+
+
+def residual_names(cells_used=None) -> list[str]:
+    cells = study.CELLS if cells_used is None else cells_used
+    names = [f"{k} {c}" for k, c in cells]
+    if cells_used is None:
+        names += [f"halving {c}" for c in study.COURSE_CODES]
+        names += [f"groups {k} {m}" for k in ("Tc", "Ci") for m in study.MODES]
+    return names
+
+
+def residuals(cells: dict, target: dict, cells_used=None) -> np.ndarray:
+    """The weighted residuals (module docstring); ``cells_used``: only these Table II cells
+    and no findings (leave-one-course-out)."""
+    mean = {k: float(np.nanmean(v)) for k, v in cells.items()}
+    use = study.CELLS if cells_used is None else cells_used
+    r = [(mean[(k, c)] - target[k][c][0]) / max(target[k][c][1], SE_FLOOR) for k, c in use]
+    if cells_used is None:
+        for c in study.COURSE_CODES:
+            ratio = mean[("Ci", c, "sc")] / max(mean[("Ci", c, "no_sc")], 1e-6)
+            r.append(max(ratio - 0.5, 0.0) / HALVING_SCALE)
+        for k in ("Tc", "Ci"):
+            for m in study.MODES:
+                r.append((mean[(k, "abu", m)] - mean[(k, "mwcu", m)]) / (2.0 * max(target[k][m][1], SE_FLOOR)))
+    r = np.asarray(r, np.float64)
+    return np.where(np.isfinite(r), r, 1e3)   # a cell with no completed trial: far from any fit
+
+
+# ---------------------------------------------------------------- the fit
+def _bounds(names):
+    lo = np.array([calibration.CONSTANTS[n].lo for n in names])
+    hi = np.array([calibration.CONSTANTS[n].hi for n in names])
+    return lo, hi
+
+
+def jacobian_points(theta, names, step):
+    """theta and theta + h e_i (h = step x range, reversed where it would leave the range)."""
+    lo, hi = _bounds(names)
+    h = step * (hi - lo)
+    h = np.where(theta + h > hi, -h, h)
+    return np.vstack([theta] + [theta + np.eye(len(theta))[i] * h[i] for i in range(len(theta))]), h
+
+
+def lm_steps(theta, r, J, names, damping=DAMPING):
+    """Levenberg-Marquardt trial points (one per damping value), clipped to the ranges."""
+    lo, hi = _bounds(names)
+    A, g = J.T @ J, J.T @ r
+    out = []
+    for lam in damping:
+        d = np.linalg.solve(A + lam * np.diag(np.diag(A) + 1e-9), -g)
+        out.append(np.clip(theta + d, lo, hi))
+    return np.array(out)
+
+
+def prior_precision(names):
+    lo, hi = _bounds(names)
+    return np.diag(12.0 / (hi - lo) ** 2)
+
+
+def covariance(J, names):
+    return np.linalg.inv(J.T @ J + prior_precision(names))
+
+
+def fit(sim: Simulator, target: dict, theta0: np.ndarray, progress=True, log=None):
+    """Levenberg-Marquardt from ``theta0``; returns (theta, residuals, Jacobian, cells, history)."""
+    cfg = sim.cfg
+    names = cfg.names
+    bar = tqdm(total=cfg.iterations, desc="calibrate", unit="iteration", disable=not progress)
+    theta = np.asarray(theta0, np.float64)
+    history = []
+    J = None
+    for it in range(cfg.iterations + 1):
+        pts, h = jacobian_points(theta, names, cfg.step)
+        cells = sim.cells(pts)
+        rs = np.array([residuals(c, target) for c in cells])
+        r, here = rs[0], cells[0]
+        J = (rs[1:] - r).T / h
+        history.append({"iteration": it, "theta": theta.tolist(), "cost": float(r @ r)})
+        if it == cfg.iterations:
+            break
+        trial = lm_steps(theta, r, J, names)
+        trial_cells = sim.cells(trial)
+        costs = [float(residuals(c, target) @ residuals(c, target)) for c in trial_cells]
+        best = int(np.argmin(costs))
+        if costs[best] < r @ r:
+            theta = trial[best]
+        history[-1].update(trial_costs=costs, accepted=bool(costs[best] < r @ r))
+        bar.update(1)
+        bar.set_postfix(cost=f"{min(costs[best], r @ r):.1f}")
+        if log:
+            log(f"iteration {it}: cost {r @ r:.2f} -> {min(costs[best], r @ r):.2f}")
+    bar.close()
+    return theta, r, J, here, history
+
+
+def loco(sim: Simulator, target: dict, theta, J, cells_full, names):
+    """Leave one course out (module docstring): per course, one Levenberg-Marquardt
+    iteration from the full fit on the other three courses' own cells (the full fit's
+    Jacobian, every damping value simulated, the best on those cells kept), and the left-out
+    course's Ci and Tc simulated there, with an interval."""
+    all_names = residual_names()
+    r_full = residuals(cells_full, target)
+    plans, points = [], []
+    for code in study.COURSE_CODES:
+        keep = [(k, c) for k in COURSE_STATS for c in study.COURSE_CODES if c != code]
+        idx = [all_names.index(f"{k} {c}") for k, c in keep]
+        trial = lm_steps(theta, r_full[idx], J[idx], names)
+        plans.append((code, keep, idx, len(points), len(trial)))
+        points.extend(trial)
+    cells = sim.cells(np.array(points))
+    out = {}
+    for code, keep, idx, at, n in plans:
+        costs = [float(np.sum(residuals(c, target, keep) ** 2)) for c in cells[at:at + n]]
+        own = float(np.sum(r_full[idx] ** 2))
+        best = int(np.argmin(costs))
+        pt, c = (points[at + best], cells[at + best]) if costs[best] < own else (theta, cells_full)
+        Jk = J[idx]
+        cov = np.linalg.inv(Jk.T @ Jk + prior_precision(names))
+        entry = {"theta": dict(zip(names, map(float, pt))), "cost_on_three_courses": min(own, costs[best])}
+        for k in ("Ci", "Tc"):
+            v = np.asarray(c[(k, code)], np.float64)
+            i = all_names.index(f"{k} {code}")
+            j = J[i] * max(target[k][code][1], SE_FLOOR)   # d cell / d theta
+            sim_var = float(np.var(v, ddof=1) / len(v)) if len(v) > 1 else 0.0
+            sd = float(np.sqrt(j @ cov @ j + sim_var))
+            m = float(np.mean(v))
+            paper, se = target[k][code]
+            entry[k] = {"predicted": m, "low": m - 1.96 * sd, "high": m + 1.96 * sd, "paper": paper, "paper_se": se,
+                        "within_2se": bool(abs(m - paper) <= 2 * se)}
+        out[code] = entry
+    return out
+
+
+# ---------------------------------------------------------------- the file
+def cell_table(cells: dict, target: dict) -> list[dict]:
+    rows = []
+    for k, c in study.CELLS:
+        v = np.asarray(cells[(k, c)], np.float64)
+        m = float(np.nanmean(v))
+        if len(v) > 1:
+            half = float(sps.t.ppf(0.975, len(v) - 1) * np.nanstd(v, ddof=1) / np.sqrt(len(v)))
+        else:
+            half = float("nan")
+        paper, se = target[k][c]
+        rows.append({"cell": f"{k} {c}", "simulated": m, "low": m - half, "high": m + half, "paper": paper,
+                     "paper_se": se, "within_2se": bool(abs(m - paper) <= 2 * se)})
+    return rows
+
+
+def _git_commit() -> str:
+    try:
+        return subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True,
+                              cwd=os.path.dirname(__file__), timeout=5).stdout.strip() or "unknown"
+    except (OSError, subprocess.SubprocessError):
+        return "unknown"
+
+
+def document(start: calibration.CalibrationFile, names, theta, cov, cells, target, findings, loco_out, history,
+             cfg, seconds, trials, command) -> dict:
+    sd = np.sqrt(np.diag(cov))
+    lo, hi = _bounds(names)
+    prior_sd = (hi - lo) / np.sqrt(12.0)
+    consts = {}
+    for n in calibration.NAMES:
+        c = calibration.CONSTANTS[n]
+        entry = {"value": round(float(theta[names.index(n)]) if n in names else float(getattr(start.values, n)), 6),
+                 "lo": c.lo, "hi": c.hi, "unit": c.unit, "reason": c.reason}
+        if n in names:
+            i = names.index(n)
+            entry.update(sd=float(sd[i]), prior_sd=float(prior_sd[i]), identified=bool(sd[i] <= 0.5 * prior_sd[i]))
+        else:
+            entry["fitted"] = False
+        consts[n] = entry
+    return {
+        "format": calibration.FORMAT,
+        "constants": consts,
+        "fitted": list(names),
+        "covariance": [[float(x) for x in row] for row in cov],
+        "identified": [n for n in names if consts[n]["identified"]],
+        "loose": [n for n in names if not consts[n]["identified"]],
+        "cells": cell_table(cells, target),
+        "findings": findings,
+        "leave_one_course_out": loco_out,
+        "provenance": {
+            "command": command, "commit": _git_commit(), "started_from": calibration.describe()["file"],
+            "date": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
+            "machine": f"{platform.processor() or platform.machine()}; {os.cpu_count()} cores; JAX {jax.__version__}",
+            "seconds": round(seconds, 1), "trials": int(trials),
+            "populations": cfg.populations, "riders_per_population": 2 * cfg.riders,
+            "trials_per_rider_course_mode": cfg.trials, "population_seeds": f"{POPULATION_SEED}+p",
+            "iterations": cfg.iterations, "fd_step": cfg.step, "history": history,
+            "method": "Levenberg-Marquardt, forward-difference Jacobian under common random numbers",
+        },
+    }
+
+
+def write_yaml(path, doc):
+    import yaml
+    from pure_jax.fileio import write_text
+    write_text(path, yaml.safe_dump(doc, sort_keys=False, width=120))
+
+
+def load_target(path) -> dict:
+    """A table in the layout of :data:`optimise.study.PAPER_TABLE_II` (YAML: stat -> column ->
+    [mean, se]); refused with file, field and problem."""
+    import yaml
+    try:
+        with open(path, encoding="utf-8") as f:
+            doc = yaml.safe_load(f)
+    except FileNotFoundError:
+        raise InputError(path, "", "no such file") from None
+    except (OSError, yaml.YAMLError) as e:
+        raise InputError(path, "", f"cannot read: {str(e).splitlines()[0]}") from None
+    out = {}
+    for k, cols in study.PAPER_TABLE_II.items():
+        for c in cols:
+            try:
+                m, se = doc[k][c]
+                m, se = float(m), float(se)
+            except (KeyError, TypeError, ValueError):
+                raise InputError(path, f"{k}.{c}", "expected [mean, se]") from None
+            if not (np.isfinite(m) and np.isfinite(se) and se >= 0):
+                raise InputError(path, f"{k}.{c}", "mean and se must be finite, se >= 0")
+            out.setdefault(k, {})[c] = (m, se)
+    return out
+
+
+def fig_fit(doc, path):
+    summary = {"table": {r["cell"]: {"mean": r["simulated"], "low": r["low"] if np.isfinite(r["low"]) else r["simulated"],
+                                     "high": r["high"] if np.isfinite(r["high"]) else r["simulated"],
+                                     "paper": r["paper"], "paper_se": r["paper_se"]} for r in doc["cells"]}}
+    study.fig_cells(summary, path, "Calibrated rider model: simulated cells (95 % interval over populations) "
+                    "against Table II (+- 2 SE)")
+
+
+def main(args) -> int:
+    t0 = time.perf_counter()
+    start = calibration.active()
+    names = tuple(args.fit) if args.fit else (FIT_QUICK if args.quick else FIT_DEFAULT)
+    for n in names:
+        if n not in calibration.CONSTANTS:
+            raise InputError("--fit", n, f"unknown constant (known: {', '.join(calibration.NAMES)})")
+    cfg = CalibrateConfig.quick(names) if args.quick else CalibrateConfig(names=names)
+    if args.populations:
+        cfg = dataclasses.replace(cfg, populations=args.populations)
+    if args.iterations is not None:
+        cfg = dataclasses.replace(cfg, iterations=args.iterations)
+    target = load_target(args.target) if args.target else study.PAPER_TABLE_II
+    values = P.defaults()
+    sim = Simulator(cfg, start.values, values, progress=not args.no_progress)
+    n_cand = (len(names) + 1 + len(DAMPING)) * cfg.iterations + len(names) + 1 + 4
+    print(f"calibrate: {len(names)} constants ({', '.join(names)}), {cfg.populations} populations of "
+          f"{2 * cfg.riders} riders, about {n_cand * cfg.populations * 2 * cfg.riders * 8 * cfg.trials} trials",
+          file=sys.stderr)
+    theta0 = calibration.as_vector(start.values, names)
+    theta, r, J, cells, history = fit(sim, target, theta0, progress=not args.no_progress,
+                                      log=lambda m: print(m, file=sys.stderr))
+    cov = covariance(J, names)
+    fnd = {k: bool(v[0]) if len(v) == 1 else int(np.sum(v))
+           for k, v in study.population_findings(cells).items()}
+    loco_out = loco(sim, target, theta, J, cells, names)
+    command = "pure-jax calibrate " + " ".join(sys.argv[2:]) if len(sys.argv) > 2 else "pure-jax calibrate"
+    doc = document(start, names, theta, cov, cells, target, fnd, loco_out, history, cfg,
+                   time.perf_counter() - t0, sim.trials, command)
+    doc["residuals"] = dict(zip(residual_names(), map(float, r)))
+    write_yaml(args.out, doc)
+    png = os.path.splitext(args.out)[0] + "_cells.png"
+    fig_fit(doc, png)
+    print("constant            value      sd  (prior sd)  identified")
+    for n in names:
+        c = doc["constants"][n]
+        print(f"  {n:16s} {c['value']:8.3f} {c['sd']:7.3f}  ({c['prior_sd']:.3f})  {c['identified']}")
+    print(f"cost {history[0]['cost']:.1f} -> {float(r @ r):.1f} over {len(r)} residuals")
+    for row in doc["cells"]:
+        print(f"  {row['cell']:9s} sim {row['simulated']:6.2f} [{row['low']:6.2f}, {row['high']:6.2f}]  paper "
+              f"{row['paper']:g} ({row['paper_se']:g}){'' if row['within_2se'] else '  outside 2 SE'}")
+    for code, e in loco_out.items():
+        print(f"  leave out {code}: Ci {e['Ci']['predicted']:.2f} [{e['Ci']['low']:.2f}, {e['Ci']['high']:.2f}] "
+              f"paper {e['Ci']['paper']:g} ({e['Ci']['paper_se']:g}); Tc {e['Tc']['predicted']:.1f} "
+              f"[{e['Tc']['low']:.1f}, {e['Tc']['high']:.1f}] paper {e['Tc']['paper']:g}")
+    print(f"wrote {args.out}, {png} ({time.perf_counter() - t0:.0f} s)")
+    return 0
