@@ -120,22 +120,23 @@ class Simulator:
         return [{key: v.reshape(pad, cfg.populations)[i] for key, v in c.items()} for i in range(k)]
 
 
-def residual_names(cells_used=None) -> list[str]:
+def residual_names(cells_used=None, findings=True) -> list[str]:
     cells = study.CELLS if cells_used is None else cells_used
     names = [f"{k} {c}" for k, c in cells]
-    if cells_used is None:
+    if cells_used is None and findings:
         names += [f"halving {c}" for c in study.COURSE_CODES]
         names += [f"groups {k} {m}" for k in ("Tc", "Ci") for m in study.MODES]
     return names
 
 
-def residuals(cells: dict, target: dict, cells_used=None) -> np.ndarray:
+def residuals(cells: dict, target: dict, cells_used=None, findings=True) -> np.ndarray:
     """The weighted residuals (module docstring); ``cells_used``: only these Table II cells
-    and no findings (leave-one-course-out)."""
+    and no findings (leave-one-course-out); ``findings``: with the paper's text findings
+    (not for a table of one's own, ``--target``)."""
     mean = {k: float(np.nanmean(v)) for k, v in cells.items()}
     use = study.CELLS if cells_used is None else cells_used
     r = [(mean[(k, c)] - target[k][c][0]) / max(target[k][c][1], SE_FLOOR) for k, c in use]
-    if cells_used is None:
+    if cells_used is None and findings:
         for c in study.COURSE_CODES:
             ratio = mean[("Ci", c, "sc")] / max(mean[("Ci", c, "no_sc")], 1e-6)
             r.append(max(ratio - 0.5, 0.0) / HALVING_SCALE)
@@ -181,7 +182,7 @@ def covariance(J, names):
     return np.linalg.inv(J.T @ J + prior_precision(names))
 
 
-def fit(sim: Simulator, target: dict, theta0: np.ndarray, progress=True, log=None):
+def fit(sim: Simulator, target: dict, theta0: np.ndarray, progress=True, log=None, findings=True):
     """Levenberg-Marquardt from ``theta0``; returns (theta, residuals, Jacobian, cells, history)."""
     cfg = sim.cfg
     names = cfg.names
@@ -192,7 +193,7 @@ def fit(sim: Simulator, target: dict, theta0: np.ndarray, progress=True, log=Non
     for it in range(cfg.iterations + 1):
         pts, h = jacobian_points(theta, names, cfg.step)
         cells = sim.cells(pts)
-        rs = np.array([residuals(c, target) for c in cells])
+        rs = np.array([residuals(c, target, findings=findings) for c in cells])
         r, here = rs[0], cells[0]
         J = (rs[1:] - r).T / h
         history.append({"iteration": it, "theta": theta.tolist(), "cost": float(r @ r)})
@@ -200,7 +201,7 @@ def fit(sim: Simulator, target: dict, theta0: np.ndarray, progress=True, log=Non
             break
         trial = lm_steps(theta, r, J, names)
         trial_cells = sim.cells(trial)
-        costs = [float(residuals(c, target) @ residuals(c, target)) for c in trial_cells]
+        costs = [float(np.sum(residuals(c, target, findings=findings) ** 2)) for c in trial_cells]
         best = int(np.argmin(costs))
         if costs[best] < r @ r:
             theta = trial[best]
@@ -373,8 +374,9 @@ def main(args) -> int:
           f"{2 * cfg.riders} riders, about {n_cand * cfg.populations * 2 * cfg.riders * 8 * cfg.trials} trials",
           file=sys.stderr)
     theta0 = calibration.as_vector(start.values, names)
+    findings = not args.target   # a table of one's own: its cells only
     theta, r, J, cells, history = fit(sim, target, theta0, progress=not args.no_progress,
-                                      log=lambda m: print(m, file=sys.stderr))
+                                      log=lambda m: print(m, file=sys.stderr), findings=findings)
     cov = covariance(J, names)
     fnd = {k: bool(v[0]) if len(v) == 1 else int(np.sum(v))
            for k, v in study.population_findings(cells).items()}
@@ -382,7 +384,8 @@ def main(args) -> int:
     command = "pure-jax calibrate " + " ".join(sys.argv[2:]) if len(sys.argv) > 2 else "pure-jax calibrate"
     doc = document(start, names, theta, cov, cells, target, fnd, loco_out, history, cfg,
                    time.perf_counter() - t0, sim.trials, command)
-    doc["residuals"] = dict(zip(residual_names(), map(float, r)))
+    doc["residuals"] = dict(zip(residual_names(findings=findings), map(float, r)))
+    doc["target"] = args.target or "the paper's Table II and text findings"
     write_yaml(args.out, doc)
     png = os.path.splitext(args.out)[0] + "_cells.png"
     fig_fit(doc, png)

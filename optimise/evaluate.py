@@ -19,7 +19,7 @@ from optimise import compare, trials
 from pure_jax import params as P
 from pure_jax import sim
 from pure_jax.errors import InputError
-from pure_jax.rider import profile as rider_profile
+from pure_jax.rider import calibration, profile as rider_profile
 from pure_jax.world import course as world_course
 
 #: Columns of ``--trials-csv`` (one row per trial).
@@ -153,6 +153,7 @@ def main(args) -> int:
         csv_rows = [(res, table, os.path.basename(args.params) if args.params else "defaults", ids, groups, specs)]
     out["riders"] = ids
     out["seed"] = args.seed
+    out["calibration"] = calibration.describe()
     text = trials_csv(csv_rows) if getattr(args, "trials_csv", None) else None
     write_json(args.json, out)
     if text is not None:

@@ -56,7 +56,7 @@ from pure_jax import __version__
 from pure_jax import params as P
 from pure_jax import shard, sim
 from pure_jax.errors import InputError
-from pure_jax.rider import profile as rider_profile
+from pure_jax.rider import calibration, profile as rider_profile
 
 #: The default job's wall-time budget on 2 CPU cores (minutes); ``--budget`` scales the sizes.
 DEFAULT_BUDGET_MIN = 10.0
@@ -916,6 +916,9 @@ def write_report(path: str, stem: str, prov: dict, figures: Sequence[str]) -> No
             v = m[backend]["vs_defaults"]["tuned"]
             L.append(f"- {backend}: Ci change {_cell(v['Ci']['change'], fmt='+.2f')}, "
                      f"Tc change {_cell(v['Tc']['relative'], 100, '+.1f')} %")
+    cal = prov.get("calibration") or {}
+    L += ["", f"Riders drawn with the rider calibration {cal.get('file', '?')} (sha256 {cal.get('sha256', '?')})"
+              + (", each rider's constants drawn from its fitted uncertainty." if cal.get("randomised") else ".")]
     L += ["", f"{prov['software']}, {prov['date']}, seed {prov['seed']}, "
               f"{prov['wall_seconds']:.0f} s wall. Full provenance: {stem}.json.", ""]
     write_text(path, "\n".join(L))
@@ -1072,6 +1075,7 @@ def tune_one(stem: str, group: str, job_sets: dict, args, cfg: TuneConfig, names
         "rollouts": {m: s["rollouts"] for m, s in states.items()},
         "rider_seconds": {m: s["rider_seconds"] for m, s in states.items()},
         "nonfinite": {m: {"count": s["nonfinite"], "skipped_steps": s["skipped"]} for m, s in states.items()},
+        "calibration": calibration.describe(),
         "wall_seconds": elapsed,
     }
     lines = summary_lines(stem, test)
@@ -1221,6 +1225,7 @@ def objective_main(args) -> int:
         out.update(values=vals, trials=problem.step_size, horizon_s=cfg.max_seconds, nonfinite=bad)
         if args.grad:
             out.update(grad=grads, exact_values=exact, mode="reverse" if args.reverse else "forward")
+    out["calibration"] = calibration.describe()
     write_json(args.json, out)
     for i, f in enumerate(files):
         line = f"{f}: objective {out['values'][i]:.5g}"
