@@ -293,3 +293,22 @@ def test_calibrate_quick_recovers_constants_from_a_table_it_produced(tmp_path):
         assert abs(c["value"] - t) <= 1.96 * c["sd"] + 1e-6, (name, c["value"], c["sd"], t)
     assert os.path.exists(tmp_path / "fit_cells.png")
     calibration.load(str(out))   # the fit's file is a calibration any command loads
+
+
+# ---------------------------------------------------------------- the weave measure
+def test_lateral_amplitude_of_known_signals():
+    from optimise.weave import lateral_amplitude
+    hz = 20.0
+    t = np.arange(0, 30, 1 / hz)
+    for f in (1.0, 2.0):
+        v = np.stack([np.full_like(t, 0.5), 0.2 * np.sin(2 * np.pi * f * t)], 1)
+        assert lateral_amplitude(v, len(t), hz) == pytest.approx(0.2, rel=0.05)
+    # a slow steering correction (0.1 Hz) and a turn at constant speed are not a weave
+    v = np.stack([np.full_like(t, 0.5), 0.2 * np.sin(2 * np.pi * 0.1 * t)], 1)
+    assert lateral_amplitude(v, len(t), hz) < 0.02
+    yaw = 0.3 * t
+    v = 0.5 * np.stack([np.cos(yaw), np.sin(yaw)], 1)
+    assert lateral_amplitude(v, len(t), hz) < 0.01
+    # only the trial's own samples count
+    v = np.stack([np.full_like(t, 0.5), np.where(t < 15, 0.0, 0.3 * np.sin(2 * np.pi * t))], 1)
+    assert lateral_amplitude(v, int(15 * hz), hz) < 1e-6
