@@ -11,7 +11,10 @@ residuals of the same scale: shared control halves Ci on every course (``relu(ra
 0.5) / 0.05`` per course, the ratio of shared control's Ci to no shared control's) and no
 significant difference between the groups (``(abu - mwcu) / (2 SE)`` for Tc and Ci in each
 mode: a group holds half the riders, so the SE of a difference of group means is about
-twice the pooled cell's).
+twice the pooled cell's); and no rider weaves at the node's defaults (riders found it
+natural): the amount by which each rider's mean sideways oscillation with shared control
+exceeds :data:`optimise.weave.WEAVE_AMPLITUDE`, summed over a population's riders, per
+0.05 m/s.
 
 The simulated side: the study's protocol (:func:`optimise.study.run_protocol`) on
 ``populations`` populations of 20 riders drawn at study seeds ``POPULATION_SEED + p``
@@ -68,6 +71,7 @@ SE_FLOOR = 0.05
 HALVING_SCALE = 0.05
 DAMPING = (0.01, 0.1, 1.0, 10.0)
 COURSE_STATS = ("Tc", "Ct", "Cm", "Ci")
+WEAVE_SCALE = 0.05   # m/s over the weave threshold, summed over a population's riders, per unit of residual
 MIN_TRIALS = 512   # one chunk of trials_run's batches on two devices
 
 
@@ -113,7 +117,7 @@ class Simulator:
                 seed = POPULATION_SEED + p
                 pops.append((seed, study.study_population(seed, cfg.riders, calib)[2]))
         res, _, n = study.run_protocol(self.values, pops, self.backend, self.progress, "calibrate",
-                                       n_trials=cfg.trials)
+                                       n_trials=cfg.trials, weave=True)
         self.evaluations += k
         self.trials += k * per_candidate
         c = study.population_cells(res, n, self.groups, cfg.trials)
@@ -126,6 +130,7 @@ def residual_names(cells_used=None, findings=True) -> list[str]:
     if cells_used is None and findings:
         names += [f"halving {c}" for c in study.COURSE_CODES]
         names += [f"groups {k} {m}" for k in ("Tc", "Ci") for m in study.MODES]
+        names += ["weave sc"]
     return names
 
 
@@ -143,6 +148,7 @@ def residuals(cells: dict, target: dict, cells_used=None, findings=True) -> np.n
         for k in ("Tc", "Ci"):
             for m in study.MODES:
                 r.append((mean[(k, "abu", m)] - mean[(k, "mwcu", m)]) / (2.0 * max(target[k][m][1], SE_FLOOR)))
+        r.append(mean[("weave_excess", "sc")] / WEAVE_SCALE)
     r = np.asarray(r, np.float64)
     return np.where(np.isfinite(r), r, 1e3)   # a cell with no completed trial: far from any fit
 

@@ -51,7 +51,8 @@ def study_specs():
     return [world_course.load_course(world_course.STUDY_COURSES[c]) for c in COURSE_CODES]
 
 
-def run_protocol(values, populations, backend="reduced", progress=True, desc="study", n_trials=N_TRIALS):
+def run_protocol(values, populations, backend="reduced", progress=True, desc="study", n_trials=N_TRIALS,
+                 weave=False):
     """The protocol for several populations in one batch.
 
     ``populations``: a list of (seed, profiles) with the same number of riders each; the
@@ -66,7 +67,7 @@ def run_protocol(values, populations, backend="reduced", progress=True, desc="st
                                 for f, x in zip(one._fields, one)))
     res = trials.run_trials(sim.SimConfig(backend=backend), P.controller_params(values), profiles,
                             world_course.stack_courses(study_specs()), table, 0, desc=desc, progress=progress,
-                            keys=keys)
+                            keys=keys, weave=weave)
     return res, table, n
 
 
@@ -100,6 +101,13 @@ def population_cells(res, n_riders: int, groups=None, n_trials: int = N_TRIALS) 
                 out[(k, code, label)] = cell(x[k], np.broadcast_to((course == c) & (mode == m), shape[2:]))
         for c, code in enumerate(COURSE_CODES):
             out[(k, code)] = cell(x[k], np.broadcast_to(course == c, shape[2:]))
+    if "weave" in res:   # per population: how far its riders' mean shared-control weave exceeds the threshold
+        from optimise.weave import WEAVE_AMPLITUDE
+        w = np.asarray(res["weave"], np.float64).reshape(shape)
+        per_rider = np.nanmean(w[..., 1], axis=(2, 3))
+        out[("weave", "sc")] = np.nanmean(per_rider, axis=1)
+        out[("weavers", "sc")] = np.sum(per_rider >= WEAVE_AMPLITUDE, axis=1).astype(np.float64)
+        out[("weave_excess", "sc")] = np.sum(np.maximum(per_rider - WEAVE_AMPLITUDE, 0.0), axis=1)
     if groups is not None:
         g = np.asarray(groups)
         for k in ("Tc", "Ci"):

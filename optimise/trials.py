@@ -56,7 +56,7 @@ def trial_keys(seed: int, table: TrialTable, base: jax.Array | None = None) -> j
 
 def run_trials(cfg: sim.SimConfig, params: ControllerParams, profiles, courses, table: TrialTable, seed: int,
                chunk: int = 256, desc: str = "trials", progress: bool = True,
-               keys: jax.Array | None = None) -> dict[str, np.ndarray]:
+               keys: jax.Array | None = None, weave: bool = False) -> dict[str, np.ndarray]:
     """Runs every trial of ``table``; returns TrialResult fields as numpy arrays (one entry per trial).
 
     The batch is split over all local devices (:func:`pure_jax.sim.batched_rollout`), and
@@ -64,6 +64,8 @@ def run_trials(cfg: sim.SimConfig, params: ControllerParams, profiles, courses, 
     result, bit-identical on 1 or N devices and processes. ``chunk`` is the number of trials
     *per device* in one call, so each device's program has the same shape whatever the
     device count. ``keys`` (one per trial) replaces the keys of ``trial_keys(seed, table)``.
+    ``weave``: also each trial's sideways oscillation amplitude (m/s, :mod:`optimise.weave`),
+    from the robot's velocity recorded once per scan period, as ``"weave"``.
     """
     n_all = len(table.rider)
     keys_all = trial_keys(seed, table) if keys is None else keys
@@ -79,14 +81,27 @@ def run_trials(cfg: sim.SimConfig, params: ControllerParams, profiles, courses, 
         idx = idx_mine[np.arange(i * chunk, (i + 1) * chunk) % n]  # pad the last chunk by wrapping around
         inputs = (jnp.asarray(table.mode[idx], jnp.int32), take(profiles, table.rider[idx]),
                   take(courses, table.course[idx]), keys_all[idx])
-        res = jax.device_get(sim.batched_rollout(cfg, params, *inputs))  # over the local devices
         valid = min(chunk, n - i * chunk)
-        out.append(jax.tree_util.tree_map(lambda x: np.asarray(x)[:valid], res))
+        if weave:
+            res, traj = jax.device_get(sim.batched_rollout(cfg, params, *inputs, record=True))
+            res = res._asdict()
+            res["weave"] = _weave_amplitudes(cfg, traj, valid)
+        else:
+            res = jax.device_get(sim.batched_rollout(cfg, params, *inputs))._asdict()  # over the local devices
+        out.append({k: np.asarray(x)[:valid] for k, x in res.items()})
         bar.update(valid)
     bar.close()
-    merged = shard.gather(jax.tree_util.tree_map(lambda *xs: np.concatenate(xs), *out)._asdict())
+    merged = shard.gather({k: np.concatenate([o[k] for o in out]) for k in out[0]})
     _report_cull_misses(cfg, merged, desc)
     return merged
+
+
+def _weave_amplitudes(cfg: sim.SimConfig, traj, valid: int) -> np.ndarray:
+    from optimise.weave import lateral_amplitude
+    vel, done = np.asarray(traj.vel), np.asarray(traj.done)
+    hz = cfg.control_hz / cfg.scan_every
+    return np.array([lateral_amplitude(vel[j], int(np.argmax(done[j])) + 1 if done[j].any() else len(done[j]), hz)
+                     for j in range(valid)] + [np.nan] * (len(vel) - valid))
 
 
 def _report_cull_misses(cfg: sim.SimConfig, results: dict[str, np.ndarray], desc: str) -> None:

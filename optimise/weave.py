@@ -11,9 +11,9 @@ amplitude A at 1 Hz or faster scores A. A rider *weaves* when the amplitude reac
 :data:`WEAVE_AMPLITUDE` (0.15 m/s: at 1 Hz, +-2.4 cm of sideways motion, half the 5 cm
 margin a 0.60 m robot has in the study's 0.70 m path).
 
-The command rides 40 riders of each group once on the study's four courses and on a hall
-of free-standing pillars (a shape no other command uses), with and without shared
-control at the node's defaults, and reports each rider's amplitude (the mean over their
+The command rides 40 riders of each group once on every built-in course, six shapes no
+tuning job sees (a hall of free-standing pillars among them) and three generated halls of
+obstacles, with and without shared control at the node's defaults, and reports each rider's amplitude (the mean over their
 trials), the riders who weave, and Ci in each mode with its 95 % interval. ``--vary``
 changes rider traits or controller parameters for a diagnosis (e.g. ``feedback_gain=0``,
 ``reaction_delay*0.5``, ``LR_coef=0.3``).
@@ -57,11 +57,17 @@ def lateral_amplitude(vel: np.ndarray, n_valid: int, hz: float) -> float:
     return float(np.sqrt(2.0 * np.mean(rest ** 2)))
 
 
-def _courses():
+#: Generated courses of free-standing obstacles in a hall, at seeds no tuning job draws.
+OBSTACLE_SEEDS = (9_000_001, 9_000_002, 9_000_003)
+
+
+def weave_courses():
+    """Every built-in course, the six shapes of :func:`pure_jax.bench.unseen_check.unseen_courses`
+    (a hall of free-standing pillars among them) and three generated halls of obstacles."""
     from pure_jax.bench.unseen_check import unseen_courses
-    from pure_jax.world import course as world_course
-    pillars = [s for s in unseen_courses() if s.name == "pillars_160"]
-    return [world_course.load_course(world_course.STUDY_COURSES[c]) for c in world_course.STUDY_COURSES] + pillars
+    from pure_jax.world import build_courses, course as world_course
+    return ([world_course.load_course(c) for c in world_course.BUILTIN_COURSES] + unseen_courses()
+            + [build_courses.generate(s, "obstacle") for s in OBSTACLE_SEEDS])
 
 
 def parse_vary(items) -> tuple[dict, dict]:
@@ -88,7 +94,7 @@ def parse_vary(items) -> tuple[dict, dict]:
     return rider, values
 
 
-def run(vary=(), n_riders: int = 40, progress: bool = True) -> dict:
+def run(vary=(), n_riders: int = 40, progress: bool = True, courses=None) -> dict:
     """Every rider once on every course in both modes; per rider and mode the amplitude and Ci."""
     from optimise import compare, trials
     from pure_jax import params as P
@@ -104,7 +110,12 @@ def run(vary=(), n_riders: int = 40, progress: bool = True) -> dict:
     for name, (op, x) in rider_change.items():
         old = getattr(profiles, name)
         profiles = profiles._replace(**{name: (old * x if op == "*" else jnp.full_like(old, x))})
-    specs = _courses()
+    specs = weave_courses()
+    if courses:
+        specs = [s for s in specs if s.name in courses]
+        if not specs:
+            from pure_jax.errors import InputError
+            raise InputError("--course", ",".join(courses), "none of these is among the courses of this check")
     courses = world_course.stack_courses(specs)
     modes = (sim.MODE_NO_SC, sim.MODE_SC)
     table = trials.trial_table(2 * n_riders, len(specs), 1, modes)
@@ -150,9 +161,15 @@ def run(vary=(), n_riders: int = 40, progress: bool = True) -> dict:
     ra = {k: v[a] for k, v in res.items()}
     rb = {k: v[b] for k, v in res.items()}
     clusters, course = table.rider[a], table.course[a]
+    grp = group[clusters]
     out["sc_minus_no_sc_Ci"] = {"pooled": compare.paired(ra, rb, clusters, None, TRIAL_SEED)["Ci"]["change"],
                                 **{s.name: compare.paired(ra, rb, clusters, course == c, TRIAL_SEED)["Ci"]["change"]
                                    for c, s in enumerate(specs)}}
+    out["sc_minus_no_sc_Ci_by_group"] = {
+        g: {s.name: compare.paired(ra, rb, clusters, (course == c) & (grp == gi), TRIAL_SEED)["Ci"]["change"]
+            for c, s in enumerate(specs)} for gi, g in enumerate(rider_profile.GROUPS)}
+    out["sc_no_worse_everywhere"] = {g: all(v["mean"] is None or v["mean"] <= 0 for v in d.values())
+                                     for g, d in out["sc_minus_no_sc_Ci_by_group"].items()}
     out["trials"] = int(len(amp))
     return out
 
@@ -192,9 +209,10 @@ def main(argv=None) -> int:
                     "NAME=VALUE (live parameters)")
     ap.add_argument("--riders", type=int, default=40, help="riders per group (default 40)")
     ap.add_argument("--calibration", help="rider calibration (default: the shipped one)")
+    ap.add_argument("--course", nargs="+", help="only these of the check's courses (by name)")
     a = ap.parse_args(argv)
     calibration.use(a.calibration)
-    out = run(a.vary or (), a.riders)
+    out = run(a.vary or (), a.riders, courses=a.course)
     os.makedirs(a.out, exist_ok=True)
     write_json(os.path.join(a.out, "weave.json"), out)
     figure(out, os.path.join(a.out, "weave.png"))
@@ -207,6 +225,11 @@ def main(argv=None) -> int:
               + ", ".join(f"{k} {v['mean']:.2f}" for k, v in m["Ci_by_course"].items()))
     print("shared control's Ci less no shared control's, paired: " + ", ".join(
         f"{k} {v['mean']:+.2f} [{v['low']:+.2f}, {v['high']:+.2f}]" for k, v in out["sc_minus_no_sc_Ci"].items()))
+    for g, d in out["sc_minus_no_sc_Ci_by_group"].items():
+        worse = [f"{k} {v['mean']:+.2f} [{v['low']:+.2f}, {v['high']:+.2f}]" for k, v in d.items()
+                 if v["mean"] is not None and v["mean"] > 0]
+        print(f"{g}: shared control collides more than none on {len(worse)} of {len(d)} courses"
+              + (": " + ", ".join(worse) if worse else ""))
     print(f"{out['trials']} trials; wrote {a.out}/weave.json, weave.png")
     return 0
 

@@ -157,8 +157,14 @@ def test_population_cells_by_hand():
     completed = np.ones(shape)
     completed[0, 1, 1, 0, 1] = 0         # ... and one unfinished trial, left out of Tc
     tc[0, 1, 1, 0, 1] = 60.0
-    res = {"Ci": ci.ravel(), "Ct": ci.ravel(), "Cm": np.zeros(ci.size), "Tc": tc.ravel(), "completed": completed.ravel()}
+    weave = np.full(shape, 0.05)
+    weave[0, 0, :, 0, 1] = 0.25          # population 0, rider 0 weaves with shared control
+    weave[0, 0, :, 0, 0] = 0.50          # (without it: not what the fact is about)
+    res = {"Ci": ci.ravel(), "Ct": ci.ravel(), "Cm": np.zeros(ci.size), "Tc": tc.ravel(), "completed": completed.ravel(),
+           "weave": weave.ravel()}
     cells = study.population_cells(res, n_r, groups=[0, 1], n_trials=n_t)
+    np.testing.assert_allclose(cells[("weavers", "sc")], [1, 0])
+    np.testing.assert_allclose(cells[("weave_excess", "sc")], [0.10, 0.0], atol=1e-12)
     # no SC: rider means 2.5 and 1.5 -> 2.0; population 1 doubles
     np.testing.assert_allclose(cells[("Ci", "no_sc")], [2.0, 4.0])
     np.testing.assert_allclose(cells[("Ci", "sc")], [1.0, 2.0])
@@ -201,15 +207,18 @@ def test_residuals_vanish_on_the_papers_own_table():
         for g in rider_profile.GROUPS:
             for m in study.MODES:
                 cells[(k, g, m)] = np.array([1.0])
+    cells[("weave_excess", "sc")] = np.array([0.0])
     r = calibrate.residuals(cells, study.PAPER_TABLE_II)
     np.testing.assert_allclose(r, 0.0, atol=1e-12)
     cells[("Ci", "STW", "sc")] = np.array([0.6])          # ratio 0.6: 0.1 over the halving
     cells[("Ci", "STN")] = np.array([3.0 + 0.8])          # two SEs (0.4) over the paper
     cells[("Cm", "STW")] = np.array([0.1 + 0.1])          # SE 0.0 floored at 0.05: two floors over
+    cells[("weave_excess", "sc")] = np.array([0.02, 0.04])  # populations' riders 0.03 m/s over on average
     r = dict(zip(calibrate.residual_names(), calibrate.residuals(cells, study.PAPER_TABLE_II)))
     assert r["halving STW"] == pytest.approx(0.1 / calibrate.HALVING_SCALE)
     assert r["Ci STN"] == pytest.approx(2.0)
     assert r["Cm STW"] == pytest.approx(2.0)
+    assert r["weave sc"] == pytest.approx(0.03 / calibrate.WEAVE_SCALE)
 
 
 class _LinearSim:
@@ -233,8 +242,9 @@ class _LinearSim:
                 for g in rider_profile.GROUPS:
                     for m in study.MODES:
                         cells[(k, g, m)] = np.array([1.0])
+            cells[("weave_excess", "sc")] = np.array([0.0])
             out.append(cells)
-        assert len(names) == len(study.CELLS) + 8
+        assert len(names) == len(study.CELLS) + 9
         return out
 
 

@@ -15,9 +15,9 @@ rider sees at its start); steps 4-6 act on the plan every control tick, :func:`t
    the inside corner less the robot's radius and ``CORNER_MARGIN`` (0.12 m), within
    [0.02, 0.08] m; radius ``rho = cut / (sec(theta / 2) - 1)``. The rider predicts where
    the robot will be after their correction takes effect, ``t_ant = reaction_delay +
-   0.6 s`` ahead (position ``pos + t_ant vel``, progress ``s + t_ant |v|``), and asks
+   anticipation`` ahead (position ``pos + t_ant vel``, progress ``s + t_ant |v|``), and asks
    for the reference's tangent there plus a sideways correction toward the reference,
-   ``-0.3 softsat(steering_gain * 0.5/s * e / 0.3)`` m/s for a predicted cross-track error
+   ``-0.3 softsat(steering_gain * lateral_gain * e / 0.3)`` m/s for a predicted cross-track error
    ``e`` (a lead on the delayed lateral loop; without it the loop weaves by +-5 cm, the
    whole margin of a 0.60 m robot in a 0.70 m path). ``d`` is the unit direction of that
    wish; the robot is driven along it omnidirectionally (lean in the robot frame); the
@@ -31,7 +31,7 @@ rider sees at its start); steps 4-6 act on the plan every control tick, :func:`t
    ``lookahead = 0.15 m + preview |v|``); 0.2 m past the arc its limit lifts at
    4 (m/s)/m. The room along the route (distance to the nearest box less the robot's
    radius, planned at 128 route points, :func:`plan_room`) caps the speed at each tight
-   spot j at ``room_j / ROOM_TIME`` (0.09 s: 0.55 m/s with 5 cm each side), braked for in
+   spot j at ``room_j / room_time`` (at 0.09 s: 0.55 m/s with 5 cm each side), braked for in
    time the same way. The nearest box ahead (inside a 0.2 m half-width strip along
    ``d``, up to 7 m; boxes beyond
    the next turn are the wall where the path turns and are left to the corner's limit) at
@@ -60,40 +60,21 @@ rider sees at its start); steps 4-6 act on the plan every control tick, :func:`t
    positive; seat moment = k lean + c lean_rate - torque.
 6. **Heading**: the rider twists to face the route ahead, decisively, before and through
    turns: a heading point on the rounded route at ``s + 0.15 m + preview max(|v|, v_target) +
-   0.5 m`` (beyond the lookahead at the speed the rider means to ride, so the twist starts
+   heading_lead`` (beyond the lookahead at the speed the rider means to ride, so the twist starts
    before the corner and does not fade where the node slows the robot); with ``e`` the angle from the heading to it,
-   ``az = softsat(yaw_gain * e - 0.6 s * yaw_rate)`` (the rate term: the rider eases the
+   ``az = softsat(yaw_gain * e - yaw_damping * yaw_rate)`` (the rate term: the rider eases the
    twist as the robot already turns, which damps the yaw loop), twist_deg = -az * (yaw
    range of that side), first-order lag ``0.5 reaction_delay + 0.1`` s. Positive twist =
    to the right (clockwise), see :mod:`pure_jax.rider.mapping`.
 
 Calibration
 -----------
-The constants below were set so that the simulated study (``pure-jax study``, the node's
-defaults) shows the published study's findings (targets.md); docs/calibration.md gives the
-evidence for each. In short, as the model stands:
-
-- Heading: with shared control the node blocks lateral motion toward any wall within about
-  0.7 m beside the robot, so in 0.7-0.9 m paths the robot only goes where it faces: riders
-  twist toward a heading point ``HEADING_LEAD`` = 0.5 m beyond the lookahead at
-  ``max(|v|, v_target)`` (it anticipates turns and does not collapse onto the robot where the
-  node slows it), ``yaw_gain`` about 2.5, twist lag ``0.5 reaction_delay + 0.1`` s,
-  ``YAW_DAMPING`` = 0.6 s (without it the yaw loop rings at about 3 rad/s), and ``v_align``
-  (``ALIGN_COS`` = 0: slow while the heading is off the path).
-- Lateral precision: the tangent of a rounded route plus a sideways correction
-  (``LATERAL_GAIN`` 0.5 /s; 1.2 weaves, 0.3 drifts) on the error predicted
-  ``ANTICIPATION_EXTRA`` = 0.7 s ahead (0 s doubles no-SC Ci, 1.0 s overshoots and stalls);
-  corners cut from the room (``CORNER_MARGIN`` 0.12 m, at most ``CORNER_CUT_MAX`` 0.08 m).
-- Tight spots: riders slow where the path leaves little room (``ROOM_TIME`` 0.09 s), which
-  makes the narrow S-turn the slowest course, as in the paper; boxes beyond the next turn
-  are left to the corner's own speed limit (else riders brake for the outer wall ahead).
-- Stability: ``torso_wn`` in [3, 4] rad/s (capped at 3.5) and ``feedback_gain`` about 0.30
-  (profile.TRAIT_MODEL): a shorter delay with a faster torso makes the lean loop through the
-  ballbot oscillate; a slower torso cannot hold a 5 cm margin. Torso ``jitter`` about 0.4 Nm.
-- Completion times: ``preferred_speed`` about 0.70 m/s; corners at ``sqrt(lat_accel rho)``.
-
-These were set by hand, run by run, on one population (seed 0); a fit with an uncertainty
-does not exist yet (docs/calibration.md, "Where model and study differ").
+The population constants (the trait bases of :mod:`pure_jax.rider.profile`, and
+``anticipation``, ``heading_lead``, ``room_time``, ``lateral_gain`` and ``yaw_damping``
+here, carried per rider in the profile) come from the calibration file
+(:mod:`pure_jax.rider.calibration`), fitted to the published study by ``pure-jax
+calibrate``; docs/calibration.md shows the fit. The constants in capitals below are the
+model's structure (geometry, smoothing temperatures, sample counts), not fitted.
 """
 from __future__ import annotations
 
@@ -111,7 +92,7 @@ PROGRESS_WINDOW = 0.5      # m of route searched ahead of the last progress per 
 CARROT_MIN = 0.15          # m, lookahead at standstill
 ROOM_SAMPLES = 128         # route points the rider knows the room at
 ROOM_CHUNKS = 8            # plan_room's loop over them (ROOM_SAMPLES / ROOM_CHUNKS points a pass)
-CORNER_MARGIN = 0.12      # m the rider keeps from an inside corner when rounding it (calibrated)
+CORNER_MARGIN = 0.12      # m the rider keeps from an inside corner when rounding it
 CORNER_CUT_MIN, CORNER_CUT_MAX = 0.02, 0.08  # m: limits of how far inside the vertex the arc passes
 CORNER_SPEED_SCALE = 1.0   # corner speed sqrt(scale * lat_accel * rho) on the rounded radius rho
 LATERAL_MAX = 0.3          # m/s: the most sideways correction a rider asks for
@@ -128,7 +109,7 @@ NOISE_TAU = 0.3            # s, correlation time of the torso noise
 FEEDBACK_SPLIT = 0.05      # m/s, smoothness of the slower/faster split of the speed feedback
 TORSO_DAMPING = 0.9        # damping ratio of the torso under the rider's control (passive included)
 LEAN_ROM_FRACTION = 0.9    # desired lean soft-limited to 0.9 of half the ROM
-TWIST_LAG_DELAY = 0.5      # twist lag = 0.5 reaction_delay + 0.1 s (calibrated, was reaction_delay + 0.2)
+TWIST_LAG_DELAY = 0.5      # twist lag = 0.5 reaction_delay + 0.1 s
 TWIST_LAG_EXTRA = 0.1      # s
 ALIGN_COS = 0.0            # speed falls to 0 as the heading error to d reaches acos(ALIGN_COS) = 90 deg
 DEFAULT_MAX_SPEED = LIVE_PARAMS["max_speed"].default
@@ -320,7 +301,7 @@ def plan_room(course):
 
 def _room_limits(rs, s, profile):
     """Speed allowed now by the tight spots ahead (ROOM_SAMPLES,): the rider passes a spot
-    with ``room`` m beside the robot at ``room / ROOM_TIME`` (at most, braking for it in
+    with ``room`` m beside the robot at ``room / room_time`` (at most, braking for it in
     time); spots more than a robot radius behind no longer count."""
     v_room = jnp.maximum(rs.room, 0.0) / profile.room_time
     ahead = rs.room_s - s

@@ -26,18 +26,12 @@ One "trunk capacity" score per rider, 0 for the average ABU of Table I::
 ``base * exp(a * c + s * z)`` with ``z ~ N(0, 1)`` per rider and trait (from the rider's
 key), clipped to a plausible range (see :data:`TRAIT_MODEL`): less ROM and strength give
 more torso jitter, slower reactions, a slower torso, gentler accelerations and a lower
-preferred speed; compliance is ``sigmoid(0.4 + 1.0 c + 0.8 z)``. Group differences come
+preferred speed; compliance is ``sigmoid(b + 1.0 c + 0.8 z)`` (b from the calibration). Group differences come
 only from the anthropometrics; ``group`` itself is never read by the behaviour.
 
-Calibrated trait bases (docs/calibration.md, behaviour.py "Calibration"): preferred_speed
-0.55 -> 0.70 m/s (completion times), jitter 2.0 Nm (exponent -1.5, spread 0.4, cap 12) ->
-0.4 Nm (-1.0, 0.3, cap 4) (riders hold a straight line), yaw_gain 0.3 (cap 1) -> 2.5
-(range 1 to 6) (riders twist the robot decisively to face the path), torso_wn 5.0 (cap 10)
--> 3.5 rad/s within [3, 3.5] (faster torsos set the rider's lean loop through the ballbot
-oscillating into collisions and falls, above all against shared control's counter-lean, and
-a heavy, strong, quick rider at 4.0 weaved with the node's lateral cascade; slower ones could
-not hold a 5 cm margin), feedback_gain 0.75 -> 0.30 (the same oscillation with a short
-reaction delay).
+The bases and the torso bandwidth's range are population constants of the calibration
+(:mod:`pure_jax.rider.calibration`): the file every command loads, fitted by ``pure-jax
+calibrate``; the exponents, spreads and the other ranges are the model's structure.
 """
 from __future__ import annotations
 
