@@ -42,7 +42,9 @@ rider sees at its start); steps 4-6 act on the plan every control tick, :func:`t
    lags of ``reaction_delay / 4`` each (an Erlang delay whose mean is reaction_delay; a few
    numbers of state instead of a sample buffer, so reverse-mode rollouts stay small).
    The delayed value in the robot frame is the rider's ``intent``.
-5. **Lean**: ``cmd = intent + w * feedback_gain * (intent - vel_robot)`` per robot axis,
+5. **Lean**: ``cmd = intent + w * feedback_gain * e_along``, with ``e_along`` the part of
+   ``intent - vel_robot`` along the route's direction (sideways the rider steers by the
+   plan's cross-track correction, not by a second loop on sideways velocity), per robot axis,
    ``w = 1 - compliance`` where the robot is slower than intended (a non-compliant rider
    leans harder, fighting the shared controller's counter-lean; a compliant one yields)
    and ``w = 1`` where it is faster (everyone leans back when going too fast); the split
@@ -408,6 +410,7 @@ class Plan(NamedTuple):
     """What the rider decides once per look (:func:`plan`) and acts on every tick (:func:`tick`)."""
 
     desired_world: Any  # (2,) m/s world frame: the undelayed velocity the rider wants
+    along: Any          # (2,) unit world direction of the route there: the speed the rider feels for
     heading_dir: Any    # (2,) unit world direction the rider wants the robot to face
     lean_gain: Any      # (2,) rad of desired lean per m/s of command (full lean / max_speed)
     lean_max: Any       # (2,) rad: the desired lean's soft limit (LEAN_ROM_FRACTION of half the ROM)
@@ -499,7 +502,7 @@ def plan(profile: RiderProfile, rs: RiderState, obs, course, max_speed=DEFAULT_M
     # the torso's control constants (the rider's own body, the TES ranges in use)
     tm = trunk_model(profile)
     rom_half = jnp.deg2rad(0.5 * jnp.stack([profile.rom_sagittal_deg, profile.rom_frontal_deg]))
-    pl = Plan(desired_world=desired_world, heading_dir=heading_dir,
+    pl = Plan(desired_world=desired_world, along=tangent, heading_dir=heading_dir,
               lean_gain=full_lean(profile, ranges) / jnp.asarray(max_speed, jnp.float32) * jnp.ones(2),
               lean_max=LEAN_ROM_FRACTION * rom_half,
               kp=tm.inertia * profile.torso_wn ** 2,
@@ -531,7 +534,11 @@ def tick(profile: RiderProfile, rs: RiderState, pl: Plan, obs, draw, dt):
 
     # 5. lean and torso torque
     vel_robot = jnp.asarray(obs.vel_robot, jnp.float32)
-    err = intent - vel_robot
+    # the rider's speed feedback acts along the route: sideways they steer by where the robot
+    # goes (the plan's cross-track correction), not by a second loop on sideways velocity,
+    # which with the node's lateral cascade made the lean loop weave (docs/calibration.md)
+    along = _rot(-yaw, pl.along)
+    err = reductions.sum((intent - vel_robot) * along) * along
     # slower than intended (err along intent): only the non-compliant share leans harder;
     # faster than intended: every rider corrects (smooth split, 0.05 m/s scale)
     slower = jax.nn.sigmoid(err * intent / FEEDBACK_SPLIT ** 2)
