@@ -292,9 +292,10 @@ def test_calibrate_quick_recovers_constants_from_a_table_it_produced(tmp_path):
     target = tmp_path / "target.yaml"
     target.write_text(yaml.safe_dump(table), encoding="utf-8")
     out = tmp_path / "fit.yaml"
-    p = subprocess.run([sys.executable, "-m", "pure_jax.cli", "calibrate", "--quick", "--no-progress",
-                        "--target", str(target), "--out", str(out)], capture_output=True, text=True, timeout=600)
-    assert p.returncode == 0, p.stderr[-2000:]
+    from pure_jax import cli   # in this process: the fit reuses the programs compiled above
+    args = cli.build_parser().parse_args(["calibrate", "--quick", "--no-progress", "--target", str(target),
+                                          "--out", str(out)])
+    assert calibrate.main(args) == 0
     doc = yaml.safe_load(out.read_text(encoding="utf-8"))
     assert doc["identified"], "no constant identified"
     for name in doc["identified"]:
