@@ -318,12 +318,11 @@ def _route_progress(g: _Geo, pos):
 def _scan_boxes(cfg: SimConfig, params, g: _Geo, course, pose, speed):
     """The boxes the scan of one period tests: every box that can change the controller's output.
 
-    onboard.md's tick reads a beam only (a) for the forces, where its padded range is within
-    the influence radius thr = dist_thre_upper (|v| / max_speed + 0.5) and its hit lies in the
-    front/back (|ry| <= 0.15) or left/right (|rx| <= 0.5) strip, (b) as a spin sample
-    (0.1 < |rx| < 0.4, |ry| <= spin_thre_upper), (c) as the alarm's critical point, the beam
-    of least padded range. Padding shortens a range by at most pad = max(dist_thre_padding,
-    0) + 0.1.
+    onboard.md's tick reads a beam only within the regions of :func:`pure_jax.papf.support` at
+    the period's speed bound: (a) for the forces, where its padded range is within the
+    influence radius and its hit lies in the front/back or left/right strip (raw range within
+    ``force``), (b) as a spin sample (within ``spin``), (c) as the alarm's critical point, the
+    beam of least padded range. Padding shortens a range by at most ``pad``.
 
     (a, b): each region (strip x disc) is convex in the robot frame and holds the robot
     centre, so the segment from the robot to any point of one lies inside it: a box that does
@@ -337,8 +336,8 @@ def _scan_boxes(cfg: SimConfig, params, g: _Geo, course, pose, speed):
     culled scan (the least padded range is at most R, and padding takes at most pad). A box
     left out whose distance from the robot exceeds that reads only beyond it: every beam it
     could change has a padded range above R, so the critical point and its range are the
-    culled scan's. Nor can a box matter beyond 5 alarm_thre_upper + pad, where the alarm
-    cannot sound (|usr| <= M, alarm_thre_upper >= alarm_thre_lower). So the nearest boxes
+    culled scan's. Nor can a box matter beyond the support's ``alarm`` reach, where the alarm
+    cannot sound. So the nearest boxes
     are kept after the strips' ones, and :func:`_cull_exact` checks after the scan that every
     box nearer than min(R + pad, that radius) was kept (grown by CULL_MARGIN + 8 sigma of scan
     noise, as every region).
@@ -359,16 +358,14 @@ def _scan_boxes(cfg: SimConfig, params, g: _Geo, course, pose, speed):
     by = -sy * rel[:, 0] + cy * rel[:, 1]
     d = jnp.sqrt(bx * bx + by * by)
     m = _cull_margin(cfg)
-    v = speed + SPEED_MARGIN
-    r_force = jnp.maximum(params.dist_thre_upper, 0.0) * (v / params.max_speed + 0.5) + _pad_max(params)
-    r_spin = jnp.sqrt(papf.controller.SPIN_RX[1] ** 2 + jnp.maximum(params.spin_thre_upper, 0.0) ** 2)
-    r_strip = jnp.maximum(r_force, r_spin) + m
+    sup = papf.support(params, speed + SPEED_MARGIN)
+    r_strip = jnp.maximum(sup.force, sup.spin) + m
     # each box's half extent along the robot's x and y axes
     cos_rel = jnp.abs(g.box_c * cy + g.box_s * sy)
     sin_rel = jnp.abs(g.box_s * cy - g.box_c * sy)
     hx, hy = course.box_half[:, 0], course.box_half[:, 1]
-    in_fb = jnp.abs(by) <= papf.controller.FB_STRIP + m + hx * sin_rel + hy * cos_rel
-    in_lr = jnp.abs(bx) <= papf.controller.LR_STRIP + m + hx * cos_rel + hy * sin_rel
+    in_fb = jnp.abs(by) <= sup.fb_half + m + hx * sin_rel + hy * cos_rel
+    in_lr = jnp.abs(bx) <= sup.lr_half + m + hx * cos_rel + hy * sin_rel
     near = d - g.box_rho        # no point of a box lies nearer the robot (its bounding circle)
     strip = course.box_mask & (near <= r_strip) & (in_fb | in_lr)
     score = jnp.where(strip, near - 1e4, jnp.where(course.box_mask, near, 1e5))
@@ -382,15 +379,11 @@ def _cull_margin(cfg: SimConfig):
     return CULL_MARGIN + 8.0 * cfg.scan_sigma
 
 
-def _pad_max(params):
-    return jnp.maximum(params.dist_thre_padding, 0.0) + papf.controller.PAD_FRONT_EXTRA
-
-
 def _cull_exact(cfg: SimConfig, params, strip, near, ranges):
     """Whether a culled scan (``ranges`` as the controller reads them: with their noise, NaN
     where a beam dropped out) gives the controller what the full scan gives: the cull
     (:func:`_scan_boxes`) kept every box meeting the strips and every box within reach of the
-    alarm's critical point (nearer than min(R + pad, 5 alarm_thre_upper + pad), R the least
+    alarm's critical point (nearer than min(R + pad, the support's alarm reach), R the least
     culled range that did not drop out, grown by the margin, which holds 8 sigma of noise).
     Those rank first, so it kept them all when there are at most ``cfg.cull_boxes`` of them.
     (The period's speed bound is checked after its ticks.)"""
@@ -399,13 +392,12 @@ def _cull_exact(cfg: SimConfig, params, strip, near, ranges):
 
 def _critical_reach(cfg: SimConfig, params, ranges):
     """How far from the robot a box can hold the alarm's critical point of a scan that reads
-    ``ranges`` (:func:`_cull_exact`): min(R + pad, 5 alarm_thre_upper + pad) plus the margin.
+    ``ranges`` (:func:`_cull_exact`): min(R + pad, the support's alarm reach) plus the margin.
     Non-decreasing in every range: a scan of more boxes (lower ranges) reaches no further."""
     m = _cull_margin(cfg)
-    pad = _pad_max(params)
-    r_alarm = 5.0 * jnp.maximum(params.alarm_thre_upper, 0.0) + pad + m
+    sup = papf.support(params, 0.0)   # (its pad and alarm reach do not depend on the speed)
     least = jnp.min(jnp.where(jnp.isnan(ranges), jnp.inf, ranges))
-    return jnp.minimum(least + pad + m, r_alarm)
+    return jnp.minimum(least + sup.pad + m, sup.alarm + m)
 
 
 #: The scan of what matters (:func:`_scan_what_matters`) decides whether to go on from every

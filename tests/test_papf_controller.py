@@ -95,6 +95,27 @@ def test_threshold_grows_with_speed():
     close(out["force_ideal"][0], 5.0)
 
 
+def test_support_by_hand_and_beams_beyond_it_change_nothing():
+    # P: dist_thre_upper 2, padding 0.2, max_speed 1 m/s, spin_thre_upper 0, alarm_thre_upper 0.33.
+    # at 0.5 m/s: thr = 2 * (0.5 / 1 + 0.5) = 2.0; pad = 0.2 + 0.1 = 0.3; force reach 2.3 m;
+    # spin reach sqrt(0.4^2 + 0^2) = 0.4 m; alarm reach 5 * 0.33 + 0.3 = 1.95 m
+    from pure_jax.papf import support
+
+    sup = support(P, 0.5)
+    close([sup.thr, sup.pad, sup.force, sup.spin, sup.alarm], [2.0, 0.3, 2.3, 0.4, 1.95])
+    assert (sup.fb_half, sup.lr_half) == (0.15, 0.5)
+    close(support(P, 0.0).thr, 1.0)
+    close(support(P._replace(spin_thre_upper=jnp.float32(0.3)), 0.0).spin, 0.5)   # sqrt(0.16 + 0.09)
+    # at odom (0.5, 0) m/s a front beam (0 rad) just inside the force reach takes part (padded
+    # 2.29 - 0.3 = 1.99 <= 2), one just beyond it does not (padded 2.01)
+    usr = (5.0, 0.0, 0.0)
+    _, ref = run([FAR], usr, odom=(0.5, 0.0))
+    _, inside = run([(0.0, 2.29), FAR], usr, odom=(0.5, 0.0))
+    _, beyond = run([(0.0, 2.31), FAR], usr, odom=(0.5, 0.0))
+    assert abs(inside["force_ideal"][0] - ref["force_ideal"][0]) > 1e-6
+    close(beyond["force_ideal"], ref["force_ideal"], tol=0.0)
+
+
 def test_front_strip_edge():
     # eta = 1. beam at a = 0.2: c = cos 0.2 = 0.980067, s = sin 0.2 = 0.198669
     # inside: r = 0.14 / s -> ry = 0.14 <= 0.15, rx = 0.6906 (> 0.5: not in the side strip)
@@ -455,22 +476,54 @@ def test_smooth_agrees_with_exact_at_small_temperature():
 
 
 @pytest.mark.slow
-def test_lean_exact_path_equals_beam_by_beam():
-    """The exact hot path (strip-and-sign arrays) equals the plain beam-by-beam hard form."""
+def test_split_strip_sums_are_the_reference_within_rounding():
+    """The exact fast path (controller.strip_sums_split) against the reference form
+    (controller.strip_sums_reference, beam by beam) on scans as the closed loop sees them, at
+    influence radii from the floor (1 m, the split's bound) to 3.5 m and commands of either
+    sign and zero: the counts equal, the sums within 1e-5 of the sum of |w| d^2 over the beams
+    taking part (float32 rounding of the moments' expansion, whose terms are of that size).
+    Through the whole tick, with the loop's defaults, the outputs agree within 1e-5 (relative,
+    1 + |x|)."""
     from pure_jax.papf import controller as C
+    from pure_jax.world import scan as world_scan
 
-    n = 128
-    r, a, usr, odom = random_scans(jax.random.PRNGKey(5), n)
-    st = ControllerState(jnp.zeros((n, 2)))
+    n = 96
+    params = controller_params()
+    angles = world_scan.beam_angles(360)[2]
+    split = C.strip_split(np.asarray(angles))
+    r, usr, odom = _closed_loop_scans(jax.random.PRNGKey(11), n)
+    thr = jnp.linspace(1.0, 3.5, n)
+    hard = C._Relax(None)
+    m = params.max_speed / params.ball_radius
 
-    def both(s, r, a, u, o):
-        f = prepare_scan(P, r, a)
-        return (C._tick(P, s, f, u, o, 3, False, C._Relax(None), direct=False),
-                C._tick(P, s, f, u, o, 3, False, C._Relax(None), direct=True))
+    def sums(rr, t, u):
+        feat = prepare_scan(params, rr, angles, None, split)
+        ref = C.strip_sums_reference(params, feat, t, u[0], u[1], m, hard)
+        fast = C.strip_sums_split(feat.split, t, u[0], u[1])
+        # the size of the terms: sum |c| d^2 over the beams that take part with either sign
+        pos = C.strip_sums_reference(params, feat, t, 1.0, 1.0, m, hard)
+        neg = C.strip_sums_reference(params, feat, t, -1.0, -1.0, m, hard)
+        return ref, fast, (pos[0] - neg[0], pos[2] - neg[2]), feat.split.ok
 
-    lean, direct = jax.jit(jax.vmap(both))(st, r, a, usr, odom)
-    for x, y in zip(jax.tree.leaves(lean), jax.tree.leaves(direct)):
-        np.testing.assert_allclose(np.asarray(x), np.asarray(y), rtol=1e-6, atol=1e-6)
+    ref, fast, scale, ok = jax.jit(jax.vmap(sums))(r, thr, usr)
+    assert bool(np.all(np.asarray(ok)))
+    np.testing.assert_array_equal(np.asarray(fast[1]), np.asarray(ref[1]))
+    np.testing.assert_array_equal(np.asarray(fast[3]), np.asarray(ref[3]))
+    for i, sc in ((0, scale[0]), (2, scale[1])):
+        err = np.abs(np.asarray(fast[i], np.float64) - np.asarray(ref[i], np.float64))
+        assert np.all(err <= 1e-5 * np.asarray(sc) + 1e-6), (i, float(np.max(err / (np.asarray(sc) + 1e-6))))
+    assert np.count_nonzero(np.asarray(ref[1])) > n // 2 and np.count_nonzero(np.asarray(ref[3])) > n // 2
+
+    st = ControllerState(jnp.asarray(np.random.default_rng(1).uniform(-3, 3, (n, 2)), jnp.float32))
+
+    def ticks(s, rr, u, o, sp):
+        return tick_prepared(params, s, prepare_scan(params, rr, angles, None, sp), u, o, 3)
+
+    by_split = jax.jit(jax.vmap(lambda *a: ticks(*a, split)))(st, r, usr, odom)
+    by_beam = jax.jit(jax.vmap(lambda *a: ticks(*a, None)))(st, r, usr, odom)
+    for x, y in zip(jax.tree.leaves(by_split), jax.tree.leaves(by_beam)):
+        x, y = np.asarray(x, np.float64), np.asarray(y, np.float64)
+        assert np.all(np.abs(x - y) <= 1e-5 * (1.0 + np.abs(y)))
 
 
 @pytest.mark.slow

@@ -46,7 +46,7 @@ def _physics(patch):
 
 def _strip_sums(patch):
     from pure_jax.papf import controller
-    patch(controller, "_strip_sums_exact", lambda feat, thr, ux, uy: (0.0 * ux, 0.0 * ux, 0.0 * uy, 0.0 * uy))
+    patch(controller, "_strip_sums", lambda params, feat, thr, ux, uy, M, relax: (0.0 * ux, 0.0 * ux, 0.0 * uy, 0.0 * uy))
 
 
 def _scan(patch):
@@ -126,7 +126,7 @@ def _torso_noise(patch):
 PARTS = {
     "physics": Part("the reduced model's derivative (reduced.FORMS: both planes, two evaluations a "
                     "tick) -> 1e-3 times the state", _physics),
-    "strip_sums": Part("the exact strip sums (papf.controller._strip_sums_exact, per tick) -> 0; their "
+    "strip_sums": Part("the strip sums (papf.controller._strip_sums, per tick) -> 0; their "
                        "per-scan moments (_split_features) go with them", _strip_sums),
     "scan": Part("the ray casting of the culled boxes (world.scan.scan_ordered, per period) -> 5 m on "
                  "every beam", _scan),

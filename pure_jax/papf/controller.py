@@ -7,9 +7,18 @@ parameter names and meanings:
 * :func:`prepare_scan` + :func:`tick_prepared` -- the same tick split in two: everything
   that depends only on the scan (beam directions, end points, padding, strip membership,
   spin samples, the alarm's critical point) is computed once per scan update (20 Hz in
-  the closed loop) and reused by every control tick (200 Hz). Given a :func:`strip_split`
-  of its (fixed) beam angles, the exact form's strip sums test per tick only the beams that
-  can hit a strip beyond 1 m, and take the others' share from per-scan moments.
+  the closed loop) and reused by every control tick (200 Hz).
+* :func:`support` -- where a tick can read the scan at a given speed (the largest influence
+  radius, the strips, the spin samples' and the alarm's reach): the closed loop's cull of
+  the course's boxes is built on it.
+
+One implementation of each step: the exact form is the smooth one's tests taken hard
+(:class:`_Relax`). Step 3's strip sums have one reference, :func:`strip_sums_reference`
+(beam by beam, exact or smooth), and one fast path for the exact form,
+:func:`strip_sums_split`: given a :func:`strip_split` of the scan's (fixed) beam angles it
+tests per tick only the beams that can hit a strip beyond 1 m and takes the others' share
+from per-scan moments (tests/test_papf_controller.py holds it to the reference and to the
+node).
 
 Everything is unbatched, jit/vmap-able, vectorised over beams, and never emits NaN.
 
@@ -90,6 +99,9 @@ NO_POINT = 7.0         # the "none" distance of the spin samples and the critica
 SPIN_RX = (0.1, 0.4)   # the spin samples' |rx| window
 SPIN_GATE = 0.05       # spin scaling acts when |uz| > 0.05 * M
 ALARM_SOUNDS = 0.05    # the alarm sounds when the volume exceeds this
+#: The alarm's threshold grows to alarm_thre_upper * (a |u / M| + b): front (a, b), side (a, b).
+ALARM_FRONT = (1.0, 1.2)
+ALARM_SIDE = (4.0, 1.0)
 #: Cap of 1/r (1/m): |padded r| below 1 um counts as 1 um, keeping every sum finite.
 INV_R_MAX = 1e6
 
@@ -126,19 +138,18 @@ class ScanFeatures(NamedTuple):
     spin_d_ccw: Array  # () smallest counter-clockwise sample (7.0 if none)
     crit_d: Array     # () the critical point's padded range (7.0 if none; may be -inf)
     crit_a: Array     # () its angle (0 if none)
-    soft: Any = None  # SoftFeatures at the scan's temperature, or None (computed per tick then)
+    soft: Any = None  # StripTerms at the scan's temperature, or None (computed per tick then)
     split: Any = None  # SplitFeatures (the exact strip sums' per-scan part), or None (per beam)
 
 
-class SoftFeatures(NamedTuple):
-    """The smooth form's per-beam terms that depend only on the scan (and the temperature):
-    computed once per scan update (:func:`prepare_scan` with a temperature) instead of in
-    every control tick (:func:`_strip_sums_beams` computes them itself when they are absent)."""
+class StripTerms(NamedTuple):
+    """Step 2's padding and step 3's strip membership of a set of beams (:func:`_strip_terms`),
+    exact (membership 0 or 1) or smooth (at a temperature)."""
 
-    r_pad: Array      # (N,) softly padded range
-    inv_r_pad: Array  # (N,) 1 / r_pad, capped
-    in_fb: Array      # (N,) soft |ry| <= 0.15
-    in_lr: Array      # (N,) soft |rx| <= 0.5
+    r_pad: Array      # (N,) padded range
+    inv_r_pad: Array  # (N,) 1 / r_pad, capped at INV_R_MAX
+    in_fb: Array      # (N,) |ry| <= 0.15 (the front/back strip)
+    in_lr: Array      # (N,) |rx| <= 0.5 (the left/right strip)
 
 
 #: The exact strip sums split their beams at this raw range (m): see :func:`strip_split`.
@@ -213,10 +224,10 @@ def _beams(params, ranges, c, s) -> _Beams:
     r = jnp.where(valid, ranges, NO_POINT)
     rx = c * r
     ry = s * r
-    r_pad = _pad(params, r, rx, ry, c)
-    fb_strip = valid & (jnp.abs(ry) <= FB_STRIP)
-    lr_strip = valid & (jnp.abs(rx) <= LR_STRIP)
-    return _Beams(valid, r, rx, ry, r_pad, _safe_inv(r_pad), fb_strip, lr_strip,
+    t = _strip_terms(params, r, rx, ry, c, _Relax(None))
+    fb_strip = valid & (t.in_fb > 0)
+    lr_strip = valid & (t.in_lr > 0)
+    return _Beams(valid, r, rx, ry, t.r_pad, t.inv_r_pad, fb_strip, lr_strip,
                   jnp.where(fb_strip, c, 0.0), jnp.where(lr_strip, s, 0.0))
 
 
@@ -248,7 +259,7 @@ def _split_features(params, split: StripSplit, ranges, c, s, r_pad, inv_r_pad, c
     hi = jax.lax.Precision.HIGHEST
     mx = jnp.dot(terms(c_fb), classes[:, :2], precision=hi)   # (4, 2): front, back
     my = jnp.dot(terms(s_lr), classes[:, 2:], precision=hi)   # (4, 2): left, right
-    floor = 0.5 * _f(params.dist_thre_upper)
+    floor = influence_radius(params, 0.0)
     # near beams in a strip have raw r < SPLIT_RANGE; padding shortens a range unless negative
     dtu, pad = params.dist_thre_upper, params.dist_thre_padding
     if any(isinstance(x, jax.core.Tracer) for x in (dtu, pad)):
@@ -261,6 +272,52 @@ def _split_features(params, split: StripSplit, ranges, c, s, r_pad, inv_r_pad, c
     lr = _far_lanes(params, ranges, c, s, split.lr_far, "lr")
     return SplitFeatures(fb_r_pad=fb[0], fb_inv=fb[1], fb_c=fb[2], lr_r_pad=lr[0], lr_inv=lr[1], lr_s=lr[2],
                          fb_pos=mx[:, 0], fb_neg=mx[:, 1], lr_pos=my[:, 0], lr_neg=my[:, 1], floor=floor, ok=ok)
+
+
+def influence_radius(params, s_norm):
+    """Step 1's influence radius ``thr = dist_thre_upper * (s_norm + 0.5)`` (m), ``s_norm`` the
+    speed over max_speed (``|(vx, vy)| / M``)."""
+    return _f(params.dist_thre_upper) * (s_norm + 0.5)
+
+
+class Support(NamedTuple):
+    """Where a tick can read the scan (:func:`support`): a beam whose end point lies outside
+    every region below changes neither the forces, the spin scaling nor the alarm."""
+
+    thr: Array        # () the influence radius at the speed (m)
+    pad: Array        # () the most that padding takes off a range (m): max(dist_thre_padding, 0) + 0.1
+    force: Array      # () raw range beyond which no beam makes a force (m): max(thr, 0) + pad
+    spin: Array       # () radius within which the spin samples that can scale lie (m)
+    alarm: Array      # () raw range beyond which the critical point cannot sound the alarm (m)
+    fb_half: float    # the front/back strip's half width, |ry| <= fb_half (m)
+    lr_half: float    # the left/right strip's half width, |rx| <= lr_half (m)
+
+
+def support(params, speed) -> Support:
+    """The tick's support at a robot speed (m/s): the largest influence radius there, the strips,
+    the spin samples' reach and the alarm's.
+
+    * Forces (steps 2-3): a beam takes part only where its padded range is within ``thr``,
+      and padding takes off at most ``pad``; it lies in a strip only within the strip's half
+      width of the robot's axis.
+    * Spin: a sample changes the scaling only where ``|ry| <= spin_thre_upper``, with
+      ``|rx| < 0.4``.
+    * Alarm: with ``|usr| <= M`` the threshold is at most ``alarm_thre_upper`` times
+      ``max(a + b)`` of :data:`ALARM_FRONT` and :data:`ALARM_SIDE` (5), and while
+      ``alarm_thre_upper >= alarm_thre_lower`` the volume is 0 where the critical point's
+      padded range is at or beyond it.
+
+    Each region holds the robot's centre and is convex (a strip cut by a disc), so the segment
+    from the robot to any point in it lies inside it too (the culled scan relies on it,
+    ``pure_jax.sim._scan_boxes``).
+    """
+    thr = influence_radius(params, speed / _f(params.max_speed))
+    pad = jnp.maximum(_f(params.dist_thre_padding), 0.0) + PAD_FRONT_EXTRA
+    spin = jnp.sqrt(SPIN_RX[1] ** 2 + jnp.maximum(_f(params.spin_thre_upper), 0.0) ** 2)
+    grow = max(a + b for a, b in (ALARM_FRONT, ALARM_SIDE))
+    alarm = grow * jnp.maximum(_f(params.alarm_thre_upper), 0.0) + pad
+    return Support(thr=thr, pad=pad, force=jnp.maximum(thr, 0.0) + pad, spin=spin, alarm=alarm,
+                   fb_half=FB_STRIP, lr_half=LR_STRIP)
 
 
 def init_state() -> ControllerState:
@@ -338,16 +395,21 @@ def _safe_norm2(x, y):
     return jnp.where(pos, jnp.sqrt(jnp.where(pos, n2, 1.0)), 0.0)
 
 
-def _pad(params, r, rx, ry, c, relax=None):
-    """Step 2's padding; exact when ``relax`` is None."""
+def _pad(params, r, rx, ry, c, relax):
+    """Step 2's padding of raw ranges ``r`` (end points ``rx``, ``ry``, direction cosine ``c``):
+    ``r - zone * (dist_thre_padding + 0.1 * front)``, with the zone ``|ry| <= 0.2`` and the side
+    ``c >= 0`` each 0 or 1 when exact (the node's three cases), logistic when smooth."""
     pad = _f(params.dist_thre_padding)
-    if relax is None:
-        zone = jnp.abs(ry) <= PAD_ZONE
-        front = c >= 0
-        return jnp.where(zone & front, r - (pad + PAD_FRONT_EXTRA), jnp.where(zone, r - pad, r))
     zone = relax.band(ry, PAD_ZONE, 1.0)
     front = relax.gate(c >= 0, c, 1.0)
     return r - zone * (pad + PAD_FRONT_EXTRA * front)
+
+
+def _strip_terms(params, r, rx, ry, c, relax) -> StripTerms:
+    """Steps 2-3's scan-only terms of beams: padded range, its capped inverse, strip membership."""
+    r_pad = _pad(params, r, rx, ry, c, relax)
+    return StripTerms(r_pad=r_pad, inv_r_pad=_safe_inv(r_pad), in_fb=relax.band(ry, FB_STRIP, 1.0),
+                      in_lr=relax.band(rx, LR_STRIP, 1.0))
 
 
 # --------------------------------------------------------------------------- the scan
@@ -391,7 +453,7 @@ def prepare_scan(params, ranges, angles, temperature=None, split: StripSplit | N
     # The alarm's critical point: smallest padded range over the raw beams (IEEE, as the
     # node: NaN never compares smaller, +inf is not below 7, -inf is). No gradient.
     raw = jax.lax.stop_gradient(ranges)
-    raw_pad = _pad(params, raw, c * raw, s * raw, c)
+    raw_pad = _pad(params, raw, c * raw, s * raw, c, _Relax(None))
     cand = jnp.where(jnp.isnan(raw_pad), jnp.inf, raw_pad)
     i = jnp.argmin(cand)
     has = cand[i] < NO_POINT
@@ -410,13 +472,7 @@ def prepare_scan(params, ranges, angles, temperature=None, split: StripSplit | N
     if temperature is None or (static is not None and static <= 0.0):
         return feat
     t = _f(static) if static is not None else jnp.where(_f(temperature) > 0, _f(temperature), 1.0)
-    return feat._replace(soft=_soft_features(params, feat, _Relax(t)))
-
-
-def _soft_features(params, feat, relax) -> SoftFeatures:
-    r_pad = _pad(params, feat.r, feat.rx, feat.ry, feat.c, relax)
-    return SoftFeatures(r_pad=r_pad, inv_r_pad=_safe_inv(r_pad), in_fb=relax.band(feat.ry, FB_STRIP, 1.0),
-                        in_lr=relax.band(feat.rx, LR_STRIP, 1.0))
+    return feat._replace(soft=_strip_terms(params, feat.r, feat.rx, feat.ry, feat.c, _Relax(t)))
 
 
 # --------------------------------------------------------------------------- one tick
@@ -447,7 +503,8 @@ def _alarm(params, feat, ux, uy, M):
     dc, ac = feat.crit_d, feat.crit_a
     front = (jnp.abs(jnp.sin(ac) * dc) <= FB_STRIP) & (jnp.cos(ac) * ux > 0)
     side = (jnp.abs(jnp.cos(ac) * dc) <= LR_STRIP) & (jnp.sin(ac) * uy > 0)
-    up = jnp.where(front, up * (jnp.abs(ux / M) + 1.2), jnp.where(side, up * (4.0 * jnp.abs(uy / M) + 1.0), up))
+    (fa, fb), (sa, sb) = ALARM_FRONT, ALARM_SIDE
+    up = jnp.where(front, up * (fa * jnp.abs(ux / M) + fb), jnp.where(side, up * (sa * jnp.abs(uy / M) + sb), up))
     vol = jnp.clip((up - dc) / (up - lo), 0.0, vmax)  # +-inf clip to the ends; NaN stays NaN
     return jnp.where(vol > ALARM_SOUNDS, vol, 0.0)    # NaN > 0.05 is false: silent
 
@@ -476,13 +533,21 @@ def tick_prepared(params, state: ControllerState, features: ScanFeatures, usr, o
     return jax.tree.map(lambda a, b: jnp.where(on, a, b), soft, hard)
 
 
-def _strip_sums_beams(params, feat, thr, ux, uy, M, relax):
-    """Beam by beam (hard or smooth): (sum_x c d^2, nx, sum_y s d^2, ny) over the gated beams."""
+def strip_sums_reference(params, feat: ScanFeatures, thr, ux, uy, M, relax):
+    """Step 3's sums, the reference form: beam by beam, exact or smooth (``relax``).
+
+    Returns ``(sum_x, nx, sum_y, ny)``: ``sum_x = sum c d^2`` and ``nx`` the count over the beams
+    taking part in the front/back strip with ``c * ux > 0``, likewise ``sum_y = sum s d^2`` and
+    ``ny`` for the left/right strip with ``s * uy > 0``; ``d = 1/r_pad - 1/thr`` (the magnitude
+    is ``eta * d^2``). A beam takes part when it is valid and ``r_pad <= thr``. Smooth, every
+    test is its logistic gate and the counts are sums of gates. Exact, a beam that does not
+    take part adds 0 even where ``d`` is not finite (``thr`` NaN or 0), as the node skips it.
+    """
     if relax.kind == "hard":
         r_pad, inv_r = feat.r_pad, feat.inv_r_pad
         in_fb, in_lr = feat.fb_strip.astype(r_pad.dtype), feat.lr_strip.astype(r_pad.dtype)
     else:   # the scan's smooth terms, from prepare_scan when it was given the temperature
-        soft = feat.soft if feat.soft is not None else _soft_features(params, feat, relax)
+        soft = feat.soft if feat.soft is not None else _strip_terms(params, feat.r, feat.rx, feat.ry, feat.c, relax)
         r_pad, inv_r, in_fb, in_lr = soft
     valid = feat.valid.astype(r_pad.dtype)
     part = valid * relax.gate(r_pad <= thr, thr - r_pad, 1.0)
@@ -492,34 +557,21 @@ def _strip_sums_beams(params, feat, thr, ux, uy, M, relax):
     suy = feat.s * uy
     gx = part * in_fb * relax.gate(cux > 0, cux, M)
     gy = part * in_lr * relax.gate(suy > 0, suy, M)
-    return jnp.sum(gx * feat.c * d2), jnp.sum(gx), jnp.sum(gy * feat.s * d2), jnp.sum(gy)
+    tx = gx * feat.c * d2
+    ty = gy * feat.s * d2
+    if relax.kind == "hard":
+        tx = jnp.where(gx > 0, tx, 0.0)
+        ty = jnp.where(gy > 0, ty, 0.0)
+    return jnp.sum(tx), jnp.sum(gx), jnp.sum(ty), jnp.sum(gy)
 
 
-def _strip_sums_per_beam(feat, thr, ux, uy):
-    """The exact strip sums beam by beam, lean: four arrays read per beam (the closed loop
-    splits them instead, :func:`_strip_sums_split`, where it can).
-
-    ``c_fb`` is c inside the front/back strip and 0 outside, so ``c_fb * ux > 0`` is the strip
-    test and the sign gate at once (likewise ``s_lr * uy``); validity is inside both.
-    """
-    part = feat.r_pad <= thr
-    d = feat.inv_r_pad - 1.0 / thr
-    d2 = d * d
-    gx = part & (feat.c_fb * ux > 0)
-    gy = part & (feat.s_lr * uy > 0)
-    zero = jnp.zeros_like(d2)
-    return (jnp.sum(jnp.where(gx, feat.c_fb * d2, zero)), jnp.sum(gx.astype(d2.dtype)),
-            jnp.sum(jnp.where(gy, feat.s_lr * d2, zero)), jnp.sum(gy.astype(d2.dtype)))
-
-
-def _strip_sums_split(sp: SplitFeatures, thr, ux, uy):
-    """:func:`_strip_sums_per_beam` with the beam split of :class:`StripSplit` (valid while
-    ``sp.ok``): the far beams tested one by one, the near ones from their moments, since
-    sum c (1/r - 1/thr)^2 = sum c/r^2 - (2/thr) sum c/r + (1/thr^2) sum c over them.
-
-    The far beams come in rows of 8 lanes and add up by ``reductions.lane_sums``: the loop ran
-    0.95x the time it took with ``jnp.sum`` (YNNPACK's reduce), and the order of the adds no
-    longer depends on the batch size."""
+def strip_sums_split(sp: SplitFeatures, thr, ux, uy):
+    """The exact form of :func:`strip_sums_reference` by the beam split of :class:`StripSplit`
+    (valid while ``sp.ok``): the far beams tested one by one, the near ones from their
+    per-scan moments, since over them sum c (1/r - 1/thr)^2 = sum c/r^2 - (2/thr) sum c/r +
+    (1/thr^2) sum c (every near beam in its strip takes part while ``thr >= sp.floor``). The
+    far beams come in rows of 8 lanes and add up by ``reductions.lane_sums``, in an order fixed
+    by the shape alone, whatever the batch."""
     it = 1.0 / thr
 
     def far(r_pad, inv, w, u):
@@ -539,21 +591,22 @@ def _strip_sums_split(sp: SplitFeatures, thr, ux, uy):
     return fx + gx, nx + mx, fy + gy, ny + my
 
 
-def _strip_sums_exact(feat, thr, ux, uy):
-    """The exact strip sums: split (:class:`StripSplit`) when the scan was prepared with one
-    and the parameters allow it (else per beam)."""
-    if feat.split is None:
-        return _strip_sums_per_beam(feat, thr, ux, uy)
+def _strip_sums(params, feat: ScanFeatures, thr, ux, uy, M, relax):
+    """Step 3's sums as the tick computes them: exact by the beam split (:func:`strip_sums_split`)
+    when the scan was prepared with one and the parameters allow it, else
+    :func:`strip_sums_reference`."""
+    if relax.kind != "hard" or feat.split is None:
+        return strip_sums_reference(params, feat, thr, ux, uy, M, relax)
     ok = feat.split.ok
+    reference = lambda a: strip_sums_reference(params, feat, *a, M, relax)
     if isinstance(ok, bool):
-        return _strip_sums_split(feat.split, thr, ux, uy) if ok else _strip_sums_per_beam(feat, thr, ux, uy)
+        return strip_sums_split(feat.split, thr, ux, uy) if ok else reference((thr, ux, uy))
     # the parameters are traced: a real branch while they are shared by the batch (a select
     # of both where vmap batches them)
-    return jax.lax.cond(ok, lambda a: _strip_sums_split(*a), lambda a: _strip_sums_per_beam(feat, *a[1:]),
-                        (feat.split, thr, ux, uy))
+    return jax.lax.cond(ok, lambda a: strip_sums_split(feat.split, *a), reference, (thr, ux, uy))
 
 
-def _tick(params, state, features, usr, odom, mode, override, relax, direct=False):
+def _tick(params, state, features, usr, odom, mode, override, relax):
     feat = features
     usr = _f(usr)
     odom = _f(odom)
@@ -570,15 +623,11 @@ def _tick(params, state, features, usr, odom, mode, override, relax, direct=Fals
     old = _f(state.old)
 
     # 1. speed-scaled influence radius
-    s_norm = _safe_norm2(vx, vy) / M
-    thr = _f(params.dist_thre_upper) * (s_norm + 0.5)
+    thr = influence_radius(params, _safe_norm2(vx, vy) / M)
 
     # 2-3. padded range, participation, strips, magnitudes: fx = sum c * (-FB_coef * m),
     # m = eta * d2, d = 1/r - 1/thr, over the beams taking part in each strip
-    if relax.kind == "hard" and not direct:
-        sum_x, nx, sum_y, ny = _strip_sums_exact(feat, thr, ux, uy)
-    else:
-        sum_x, nx, sum_y, ny = _strip_sums_beams(params, feat, thr, ux, uy, M, relax)
+    sum_x, nx, sum_y, ny = _strip_sums(params, feat, thr, ux, uy, M, relax)
     fx = -fb * eta * sum_x
     fy = -lr * eta * sum_y
 
