@@ -82,25 +82,63 @@ class SimConfig:
 
 
 @functools.lru_cache(maxsize=None)
-def get_backend(name: str):
+def get_backend(name: str, form: str = "stacked"):
+    """The physics backend ``name`` ("reduced" or "mjx"). ``form``: the reduced model's
+    derivative form (``dynamics.reduced.FORMS``: the same equations); MJX has one."""
     from pure_jax import dynamics
     if name == "reduced":
-        return dynamics.reduced_backend()
+        return dynamics.reduced_backend(form=form)
     if name == "mjx":
         return dynamics.mjx_backend()
     raise ValueError(f"unknown backend {name!r}")
 
 
-@functools.lru_cache(maxsize=None)
-def _exact_loop_backend(name: str):
-    """The exact closed loop's backend (a temperature of 0 known when tracing): the reduced
-    model's derivative as per-rider scalars (``reduced_backend(form="scalars")``, the same
-    equations: the loop ran 0.88x the time); the smooth loops and their gradients keep the
-    stacked form, whose forward-mode tangents ran faster (docs/throughput_log.md)."""
-    if name == "reduced":
-        from pure_jax import dynamics
-        return dynamics.reduced_backend(form="scalars")
-    return get_backend(name)
+class LoopForm(NamedTuple):
+    """How a rollout computes: chosen once per trace by :func:`loop_form` from its
+    :class:`SimConfig` and its temperature, and read by every part of the loop below it.
+
+    ``controller``:
+
+    * ``"exact"``: a temperature of 0 (or less) known when tracing. The exact controller alone,
+      with the exact loop's own forms: the scan of what matters (:func:`_scan_what_matters`),
+      the reduced model's derivative as per-rider scalars (the loop ran 0.88x the time), the
+      contact selection over lanes (:func:`_smallest`).
+    * ``"smooth"``: the smooth controller alone: a positive temperature known when tracing, or a
+      traced one with ``SimConfig.smooth_only`` (it must then be > 0).
+    * ``"select"``: a traced temperature: both forms, selected by ``T > 0`` (papf.tick_prepared).
+
+    The smooth loops and their gradients keep the stacked derivative (its forward-mode tangents
+    ran faster, docs/throughput_log.md) and scan all the culled boxes. ``backend``: the physics,
+    ``SimConfig.backend``; ``dtype``: the loop's float type (float32, or float64 under
+    ``jax.enable_x64``).
+    """
+
+    controller: str
+    backend: str
+    dtype: str
+
+    @property
+    def exact(self) -> bool:
+        return self.controller == "exact"
+
+    @property
+    def smooth_only(self) -> bool:
+        """The controller traces its smooth form alone (``papf.tick_prepared``'s ``smooth_only``)."""
+        return self.controller == "smooth"
+
+    def dynamics(self):
+        """This form's physics backend (:func:`get_backend`)."""
+        return get_backend(self.backend, "scalars") if self.exact and self.backend == "reduced" else get_backend(self.backend)
+
+
+def loop_form(cfg: SimConfig, temperature) -> LoopForm:
+    """The :class:`LoopForm` of a rollout of ``cfg`` at ``temperature`` (a Python number is
+    known when tracing; anything else is traced)."""
+    if _is_number(temperature):
+        controller = "exact" if temperature <= 0 else "smooth"
+    else:
+        controller = "smooth" if cfg.smooth_only else "select"
+    return LoopForm(controller, cfg.backend, jnp.dtype(_float()).name)
 
 
 class Accumulators(NamedTuple):
@@ -269,13 +307,6 @@ def loop_compiler_options():
 
 def _is_number(x) -> bool:
     return isinstance(x, (int, float)) and not isinstance(x, bool)
-
-
-def _exact_loop(temperature) -> bool:
-    """Whether the loop runs the exact controller alone: a temperature of 0 (or less) known when
-    tracing. Such a loop takes its own forms (the scan of what matters, the scalar derivative,
-    the contact selection over lanes); the smooth loops and their gradients keep theirs."""
-    return _is_number(temperature) and temperature <= 0
 
 
 class _Geo(NamedTuple):
@@ -501,18 +532,44 @@ def _idle_collisions(cs, dt):
 _PER_BOX = ("klass", "in_contact", "closed", "clear_time", "peak_depth", "peak_speed", "push_time")
 
 
-def _control_tick(cfg: SimConfig, params, mode, temperature, profile, course, g, boxes, features, tes, body,
-                  plan, carry, draw):
+class _Trial(NamedTuple):
+    """What every scan period of a trial reads (fixed over the trial)."""
+
+    cfg: SimConfig
+    form: LoopForm
+    params: ControllerParams
+    mode: Any
+    temperature: Any     # a Python number (known when tracing) or traced
+    profile: Any
+    course: Any
+    geo: _Geo
+    tes: Any             # the rider's TES ranges
+    body: Any            # the rider's body (dynamics.RiderBody)
+
+
+class _TickInputs(NamedTuple):
+    """What every control tick of a scan period reads (:func:`_control_tick`)."""
+
+    trial: _Trial
+    boxes: _Boxes        # the period's contact boxes
+    features: Any        # papf.ScanFeatures of the period's scan
+    plan: Any            # the rider's plan of the period
+
+
+def _control_tick(inp: _TickInputs, carry, draw):
     s, sub, top_speed = carry
-    # sub: the collision state of the period's contact boxes (None: every box); plan: the
-    # rider's plan of the period; draw: (2,) normal numbers for this tick's torso noise
-    backend = _exact_loop_backend(cfg.backend) if _exact_loop(temperature) else get_backend(cfg.backend)
+    # sub: the collision state of the period's contact boxes (None: every box); draw: (2,) normal
+    # numbers for this tick's torso noise
+    tr = inp.trial
+    cfg, params, profile, course, g, boxes, body, plan = (tr.cfg, tr.params, tr.profile, tr.course, tr.geo,
+                                                          inp.boxes, tr.body, inp.plan)
+    backend = tr.form.dynamics()
     dt = cfg.dt
     obs = backend.observe(s.phys)
     rider_state, action = behaviour.tick(profile, s.rider, plan, obs, draw, dt)
-    usr = mapping.lean_to_command(params.max_speed, params.ball_radius, tes, obs, action.twist_deg)
-    ctrl, out = papf.tick_prepared(params, s.ctrl, features, usr, obs.vel_robot, mode, False, temperature,
-                                   cfg.smooth_only)
+    usr = mapping.lean_to_command(params.max_speed, params.ball_radius, tr.tes, obs, action.twist_deg)
+    ctrl, out = papf.tick_prepared(params, s.ctrl, inp.features, usr, obs.vel_robot, tr.mode, False, tr.temperature,
+                                   tr.form.smooth_only)
     phys = backend.step(s.phys, _command_from_controller(out.vel_cmd, params), action.torso_torque, s.force, body)
     new_obs = backend.observe(phys)
     # One box distance per tick, at the new state: the collisions, the penalty, the clearance
@@ -539,7 +596,7 @@ def _control_tick(cfg: SimConfig, params, mode, temperature, profile, course, g,
     route_len = g.route_len
     lean_rate = obs.torso_rate[0]
     sign = jnp.where(lean_rate > 0.05, 1.0, jnp.where(lean_rate < -0.05, -1.0, s.prev_lean_rate_sign))
-    reversal = (sign * s.prev_lean_rate_sign < 0).astype(_float())
+    reversal = (sign * s.prev_lean_rate_sign < 0).astype(tr.form.dtype)
     max_moment = jnp.maximum(body.max_moment, 1.0)
     pen = collisions.soft_penetration_from(sd, boxes.mask)
     clearance = jnp.min(sd) - collisions.ROBOT_RADIUS
@@ -552,7 +609,7 @@ def _control_tick(cfg: SimConfig, params, mode, temperature, profile, course, g,
         oscillation=a.oscillation + jnp.sqrt(reductions.sum((out.vel_cmd[:2] - s.prev_cmd[:2]) ** 2) + 1e-12) / big_m,
         lean_effort=a.lean_effort + effort,
         lean_reversals=a.lean_reversals + reversal,
-        alarm_ticks=a.alarm_ticks + (out.alarm > 0.05).astype(_float()),
+        alarm_ticks=a.alarm_ticks + (out.alarm > 0.05).astype(tr.form.dtype),
         soft_penetration=a.soft_penetration + pen * dt,
         min_clearance=jnp.minimum(a.min_clearance, clearance),
         peak_speed=jnp.maximum(a.peak_speed, speed),
@@ -575,12 +632,11 @@ def _strip_split(n_beams: int):
     return papf.controller.strip_split(world_scan.beam_angles_numpy(n_beams)[2])
 
 
-def _scan_period(cfg: SimConfig, params, mode, temperature, profile, course, tes, body, s: LoopState,
-                 g: _Geo | None = None) -> LoopState:
+def _scan_period(tr: _Trial, s: LoopState) -> LoopState:
     """One scan period: the scan (of the boxes that can matter, :func:`_scan_boxes`) and its
     ``scan_every`` control ticks (contacts with the boxes within reach, :func:`_contact_boxes`)."""
-    g = _geometry(course) if g is None else g
-    pose = get_backend(cfg.backend).observe(s.phys)
+    cfg, form, params, course, g = tr.cfg, tr.form, tr.params, tr.course, tr.geo
+    pose = form.dynamics().observe(s.phys)
     # (threefry: jax.random's split and normal draws, bit for bit, as one fused kernel each; the
     # CPU's lowering runs the hash as a rolled loop of 5 kernels: the loop ran 0.96x to 0.97x the
     # time)
@@ -600,7 +656,7 @@ def _scan_period(cfg: SimConfig, params, mode, temperature, profile, course, tes
     if culled:
         idx, strip, near = _scan_boxes(cfg, params, g, course, pose3, speed)
         scan_boxes = tuple(x[idx] for x in scan_boxes)
-    if culled and _exact_loop(temperature):
+    if culled and form.exact:
         ranges, n_scanned = _scan_what_matters(cfg, params, scan_boxes, near[idx], jnp.sum(strip), pose3, angles, reads)
     else:
         ranges = world_scan.scan_trig(*scan_boxes, pose3, angles)
@@ -610,11 +666,11 @@ def _scan_period(cfg: SimConfig, params, mode, temperature, profile, course, tes
         exact = _cull_exact(cfg, params, strip, near, jax.lax.stop_gradient(ranges))
     # the smooth controller's scan-only terms too, once per period (at the ticks' temperature);
     # the exact one's strip sums split their beams (papf.controller.strip_split)
-    split = None if cfg.smooth_only else _strip_split(cfg.n_beams)
-    features = papf.prepare_scan(params, ranges, angles, temperature, split)
+    split = None if form.smooth_only else _strip_split(cfg.n_beams)
+    features = papf.prepare_scan(params, ranges, angles, tr.temperature, split)
     s = s._replace(ranges=ranges.astype(s.ranges.dtype), key=key)
     if contacts_culled:
-        cidx, contacts_exact = _contact_boxes(cfg, g, course, pose.pos, speed, lanes=_exact_loop(temperature))
+        cidx, contacts_exact = _contact_boxes(cfg, g, course, pose.pos, speed, lanes=form.exact)
         exact = exact & contacts_exact
         boxes = _Boxes(course.box_center[cidx], course.box_half[cidx], g.box_c[cidx], g.box_s[cidx],
                        course.box_mask[cidx])
@@ -624,11 +680,10 @@ def _scan_period(cfg: SimConfig, params, mode, temperature, profile, course, tes
         boxes = _Boxes(course.box_center, course.box_half, g.box_c, g.box_s, course.box_mask)
     # the rider plans once per period (looks ahead, steers, picks a speed and a heading) from
     # what they see at its start, and acts on the plan every tick
-    rider, plan = behaviour.plan(profile, s.rider, pose, course, params.max_speed, tes)
+    rider, plan = behaviour.plan(tr.profile, s.rider, pose, course, params.max_speed, tr.tes)
     s = s._replace(rider=_tree_where(s.done, s.rider, rider))
     draws = threefry.normal(k_rider, (cfg.scan_every, 2), jnp.float32)
-    tick = functools.partial(_control_tick, cfg, params, mode, temperature, profile, course, g, boxes, features,
-                             tes, body, plan)
+    tick = functools.partial(_control_tick, _TickInputs(tr, boxes, features, plan))
     ticks_before = s.acc.active_ticks
     was_done = s.done
     speed = jax.lax.stop_gradient(speed)
@@ -684,17 +739,18 @@ def _run(cfg: SimConfig, params: ControllerParams, mode, profile, course, key, t
     tes = rider_profile.tes_ranges(profile)
     body = rider_profile.rider_body(profile)
     mode = jnp.asarray(mode, jnp.int32)
+    form = loop_form(cfg, temperature)
     if not _is_number(temperature):       # a Python number stays static: one controller form traced
-        temperature = jnp.asarray(temperature, _float())
-    g = _geometry(course)
-    period = lambda st: _scan_period(cfg, params, mode, temperature, profile, course, tes, body, st, g)
+        temperature = jnp.asarray(temperature, form.dtype)
+    trial = _Trial(cfg, form, params, mode, temperature, profile, course, _geometry(course), tes, body)
+    period = lambda st: _scan_period(trial, st)
     if cfg.remat:   # reverse mode recomputes each period's ticks from its carry (same values, less memory)
         period = jax.checkpoint(period)
     s0 = init_loop(cfg, params, profile, course, key)
     if record:
         def body_fn(s, _):
             s = period(s)
-            obs = get_backend(cfg.backend).observe(s.phys)
+            obs = form.dynamics().observe(s.phys)
             return s, Trajectory(obs.pos, obs.vel, s.done)
         return jax.lax.scan(body_fn, s0, None, length=cfg.n_periods)
     if cfg.early_exit:

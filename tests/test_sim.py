@@ -1,5 +1,7 @@
 """The closed loop (pure_jax.sim): conversions and accounting worked by hand, and
 properties of the loop that follow from the spec (mode 0 passes the rider's command)."""
+import dataclasses
+
 import jax
 import jax.numpy as jnp
 import numpy as np
@@ -86,3 +88,17 @@ def test_loop_is_finite_moves_forward_and_is_reproducible(short_trials):
     assert np.all(res["diverged"] == 0)
     assert np.all(res["progress"] > 0.3)  # riders get going within 4 s
     assert np.all(res["sim_time"] <= shared_runs.LOOP.max_seconds + 1e-4)
+
+
+def test_loop_form_is_chosen_once_from_the_config_and_temperature():
+    cfg = sim.SimConfig()
+    exact = sim.loop_form(cfg, 0.0)
+    assert (exact.controller, exact.backend, exact.dtype) == ("exact", "reduced", "float32")
+    assert exact.exact and not exact.smooth_only
+    assert exact.dynamics() is sim.get_backend("reduced", "scalars")
+    assert sim.loop_form(cfg, 0.05).controller == "smooth"            # known when tracing: one form
+    traced = jnp.float32(0.05)
+    assert sim.loop_form(cfg, traced).controller == "select"          # traced: both and a select
+    smooth = sim.loop_form(dataclasses.replace(cfg, smooth_only=True), traced)
+    assert smooth.smooth_only and smooth.dynamics() is sim.get_backend("reduced")
+    assert sim.loop_form(dataclasses.replace(cfg, backend="mjx"), 0.0).backend == "mjx"

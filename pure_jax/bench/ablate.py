@@ -169,7 +169,6 @@ def ablate(batch: int, seconds: float, rounds: int, parts: list[str]) -> list[di
             PARTS[name].apply(patch)
         # the backends (and the step functions they close over) are built once and cached
         sim.get_backend.cache_clear()
-        sim._exact_loop_backend.cache_clear()
         try:
             one = jax.jit(lambda p, *a: sim._vmapped(cfg, False, p, *a, 0.0),
                           compiler_options=sim.loop_compiler_options())
@@ -179,7 +178,6 @@ def ablate(batch: int, seconds: float, rounds: int, parts: list[str]) -> list[di
             for module, attr, value in reversed(saved):
                 setattr(module, attr, value)
             sim.get_backend.cache_clear()
-            sim._exact_loop_backend.cache_clear()
         programs[name] = (run, inputs)
     timed = _time_in_turns(programs, rounds)
     full = timed["full"]

@@ -145,7 +145,7 @@ def loop_flops_per_rider_second(cfg, params, inputs, boxes_scanned: float | None
     sub = s0.coll if kc == nb else jax.tree_util.tree_map(lambda x: x[:, :kc] if x.ndim == 2 else x, s0.coll)
     sub = sub if kc < nb else None
     ranges = jnp.full((n, cfg.n_beams), 3.0)
-    split = None if cfg.smooth_only else sim._strip_split(cfg.n_beams)   # as _scan_period prepares it
+    split = None if sim.loop_form(cfg, 0.0).smooth_only else sim._strip_split(cfg.n_beams)   # as _scan_period prepares it
     feat = jax.vmap(lambda r: papf.prepare_scan(params, r, angles, None, split))(ranges)
 
     obs = jax.vmap(lambda st: sim.get_backend(cfg.backend).observe(st.phys))(s0)
@@ -157,9 +157,12 @@ def loop_flops_per_rider_second(cfg, params, inputs, boxes_scanned: float | None
     ok = None if feat.split is None else bool(np.all(np.asarray(feat.split.ok)))
     feat = feat if feat.split is None else feat._replace(split=feat.split._replace(ok=None))
 
+    form = sim.loop_form(cfg, 0.0)
+
     def tick(pr, c, g, b, f, t, bd, m, pl, st, sb, z):
         f = f if f.split is None else f._replace(split=f.split._replace(ok=ok))
-        return sim._control_tick(cfg, params, m, 0.0, pr, c, g, b, f, t, bd, pl, (st, sb, jnp.zeros((), jnp.float32)), z)
+        trial = sim._Trial(cfg, form, params, m, 0.0, pr, c, g, t, bd)
+        return sim._control_tick(sim._TickInputs(trial, b, f, pl), (st, sb, jnp.zeros((), jnp.float32)), z)
     # a control tick, plus the rider's plan's share (once per scan period)
     f_tick = _flops(jax.vmap(tick), prof, course, geo, boxes, feat, tes, body, mode, plans, s0, sub, draws)
     f_tick += _flops(jax.vmap(plan_fn), prof, s0.rider, obs, course, tes) / cfg.scan_every
