@@ -227,20 +227,6 @@ def test_both_planes_trig_is_each_planes_trig():
         np.testing.assert_allclose(np.asarray(sin[p]), np.sin(want), atol=1e-6)
 
 
-@pytest.mark.parametrize("batch", [1, 7, 37])
-def test_batch_minor_planes_trig_is_planes_trig_bit_for_bit(batch):
-    """reduced._planes_trig_minor (the exact loop's form: under vmap the batch is the minor
-    axis, padded to whole 8-lane vectors) gives _planes_trig's very bits, alone and in batches
-    that are not whole vectors, so a rider's figures do not depend on its batch."""
-    q = jnp.asarray(np.random.default_rng(batch).uniform(-1.5, 1.5, (batch, 2, 3)), jnp.float32)
-    want = jax.jit(jax.vmap(reduced._planes_trig))(q)
-    got = jax.jit(jax.vmap(reduced._planes_trig_minor))(q)
-    alone = jax.jit(reduced._planes_trig_minor)(q[0])
-    for w, g, a in zip(want, got, alone):
-        np.testing.assert_array_equal(np.asarray(g), np.asarray(w))
-        np.testing.assert_array_equal(np.asarray(a), np.asarray(w[0]))
-
-
 def test_symmetric_solve_and_its_derivatives_match_a_general_solver():
     """plane._solve_sym3 (adjugate, with its own forward derivative dx = M^-1 (db - dM x))
     against numpy's LU solve, and its forward and reverse derivatives against central

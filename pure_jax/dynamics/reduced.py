@@ -32,7 +32,6 @@ from typing import NamedTuple
 import jax
 import jax.numpy as jnp
 
-from pure_jax import reductions
 from pure_jax.dynamics import lqr, plane
 from pure_jax.dynamics import robot as _robot
 from pure_jax.dynamics.api import Backend, Command, Observation, latch, rot2
@@ -82,35 +81,6 @@ def _planes_trig(q):
     return planes(jnp.cos(ang)), planes(jnp.sin(ang))
 
 
-def _planes_trig_angles(ang):
-    """cos and sin of the planes' angles ``ang`` (6, B) (theta, theta + alpha, alpha of each
-    plane), the batch padded to whole 8-lane vectors: ((2, 3, B), (2, 3, B))."""
-    n = ang.shape[-1]
-    pad = (-n) % reductions.LANES
-    ang = jnp.pad(ang, ((0, 0), (0, pad)))
-    planes = lambda v: jnp.stack([v[0:2], v[2:4], v[4:6]], axis=1)[..., :n]
-    return planes(jnp.cos(ang)), planes(jnp.sin(ang))
-
-
-@jax.custom_batching.custom_vmap
-def _planes_trig_minor(q):
-    """:func:`_planes_trig` whose batch (under ``vmap``) is the minor axis of the angles: the
-    six angles of each rider one row each (the batch padded to whole 8-lane vectors, so every
-    rider's cos and sin come from the vector loop, as :func:`_planes_trig`'s do), where
-    ``vmap`` of the 8 angles a rider concatenated them along the minor axis, one element at a
-    time. No derivative (the exact loop's form: :func:`_deriv_scalars`)."""
-    return _planes_trig(q)
-
-
-@_planes_trig_minor.def_vmap
-def _planes_trig_minor_rule(axis_size, in_batched, q):
-    if not in_batched[0]:
-        return _planes_trig(q), (False, False)
-    th, al = q[:, :, 1].T, q[:, :, 2].T          # (2, B)
-    cos, sin = _planes_trig_angles(jnp.concatenate([th, th + al, al]))
-    return (jnp.moveaxis(cos, -1, 0), jnp.moveaxis(sin, -1, 0)), (True, True)
-
-
 def _deriv(pps, iz, y, tau, tau_rider, force_robot):
     q, qd, yaw, yaw_rate, pos = y
     yaw_acc = tau[2] / iz
@@ -145,7 +115,7 @@ def _deriv_scalars(pps, iz, y, tau, tau_rider, force_robot):
     slower, so the gradients keep :func:`_deriv` (docs/throughput_log.md)."""
     q, qd, yaw, yaw_rate, pos = y
     yaw_acc = tau[2] / iz
-    cos, sin = _planes_trig_minor(q)    # the planes' cos and sin, (2, 3) each, as _deriv takes them
+    cos, sin = _planes_trig(q)          # the planes' cos and sin, (2, 3) each, as _deriv takes them
     trig = [((cos[i, 0], cos[i, 1], cos[i, 2]), (sin[i, 0], sin[i, 1], sin[i, 2])) for i in (0, 1)]
     pp = [jax.tree_util.tree_map(lambda x, i=i: x[i], pps) for i in (0, 1)]
     qs = [(q[i, 0], q[i, 1], q[i, 2]) for i in (0, 1)]
