@@ -1,12 +1,13 @@
-"""Short sums and minima as XLA:CPU runs them fast inside the vmapped closed loop.
+"""Short sums and minima whose results inside the vmapped closed loop do not depend on the batch.
 
 XLA:CPU hands a lone ``reduce`` of at least 4096 elements (operand or result) to YNNPACK,
-whose call costs about 20 us however little there is to add: at batch 512 a tick's
-reductions over 2 to 8 elements (the route's x, y; the LQR's 4 gains; the contact boxes)
-were a sixth of its time (``python -m pure_jax.bench.profile``). A variadic reduce, several
-sums over the same axis in one, stays XLA's own loop, which adds them in a few
-microseconds. (Writing the sums out as chains of adds is as cheap alone, but then XLA fuses
-them into every consumer and recomputes their producers there: the loop got slower.)
+which adds in an order that depends on the batch size: under ``vmap`` a trial's sums over 2
+to 8 elements (the route's x, y; the LQR's 4 gains; the contact boxes) then round otherwise
+in a batch of 840 than alone, and the device split of a batch would not be exact
+(tests/test_scale.py fails with ``jnp.sum`` in the loop's own files). A variadic reduce,
+several sums over the same axis in one (:func:`sums`, :func:`sum`), stays XLA's own loop,
+which adds in an order fixed by the shape. (Speed is not the reason: with ``jnp.sum`` in sim,
+collisions, api and lqr the loop at batch 512 ran 0.995x the time, best of 10, ``bench.ab``.)
 
 The least entry and its index (:func:`lanes_first`, the contact boxes' selection) likewise: a
 reduction along a few dozen boxes runs one element at a time, so the boxes are laid out in
