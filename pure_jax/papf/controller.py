@@ -235,11 +235,9 @@ def _far_lanes(params, ranges, c, s, idx, strip: str):
     """One strip's far beams (``idx``) in rows of 8 lanes (reductions.lanes): their padded
     range, its inverse and w (c in the front/back strip, s in the left/right one, else 0),
     by :func:`_beams` on their raw ranges, gathered once (their c and s are constants of the
-    beam angles). The pads are beams that never take part (NaN ranges: w = 0).
-
-    (Gathering prepare_scan's three per-beam arrays instead, each padded on its own, was
-    three gathers a strip that XLA fused with their whole computation over all beams: the loop
-    ran 0.99x the time this way on one core, identical.)"""
+    beam angles). The pads are beams that never take part (NaN ranges: w = 0). The rows let
+    :func:`strip_sums_split` add them by ``reductions.lane_sums``, in an order fixed by the
+    shape whatever the batch."""
     b = _beams(params, reductions.lanes(ranges[idx], jnp.nan)[0], reductions.lanes(c[idx], 0.0)[0],
                reductions.lanes(s[idx], 0.0)[0])
     return b.r_pad, b.inv_r_pad, b.c_fb if strip == "fb" else b.s_lr
