@@ -46,7 +46,7 @@ def _physics(patch):
 
 def _strip_sums(patch):
     from pure_jax.papf import controller
-    patch(controller, "_strip_sums_exact", lambda feat, thr, ux, uy: (0.0 * ux, 0.0 * ux, 0.0 * uy, 0.0 * uy))
+    patch(controller, "_strip_sums", lambda params, feat, thr, ux, uy, M, relax: (0.0 * ux, 0.0 * ux, 0.0 * uy, 0.0 * uy))
 
 
 def _scan(patch):
@@ -126,7 +126,7 @@ def _torso_noise(patch):
 PARTS = {
     "physics": Part("the reduced model's derivative (reduced.FORMS: both planes, two evaluations a "
                     "tick) -> 1e-3 times the state", _physics),
-    "strip_sums": Part("the exact strip sums (papf.controller._strip_sums_exact, per tick) -> 0; their "
+    "strip_sums": Part("the strip sums (papf.controller._strip_sums, per tick) -> 0; their "
                        "per-scan moments (_split_features) go with them", _strip_sums),
     "scan": Part("the ray casting of the culled boxes (world.scan.scan_ordered, per period) -> 5 m on "
                  "every beam", _scan),
@@ -169,7 +169,6 @@ def ablate(batch: int, seconds: float, rounds: int, parts: list[str]) -> list[di
             PARTS[name].apply(patch)
         # the backends (and the step functions they close over) are built once and cached
         sim.get_backend.cache_clear()
-        sim._exact_loop_backend.cache_clear()
         try:
             one = jax.jit(lambda p, *a: sim._vmapped(cfg, False, p, *a, 0.0),
                           compiler_options=sim.loop_compiler_options())
@@ -179,7 +178,6 @@ def ablate(batch: int, seconds: float, rounds: int, parts: list[str]) -> list[di
             for module, attr, value in reversed(saved):
                 setattr(module, attr, value)
             sim.get_backend.cache_clear()
-            sim._exact_loop_backend.cache_clear()
         programs[name] = (run, inputs)
     timed = _time_in_turns(programs, rounds)
     full = timed["full"]
