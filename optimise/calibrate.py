@@ -274,6 +274,15 @@ def cell_table(cells: dict, target: dict) -> list[dict]:
     return rows
 
 
+def _machine() -> str:
+    try:
+        with open("/proc/cpuinfo") as f:
+            name = next(l.split(":", 1)[1].strip() for l in f if l.startswith("model name"))
+    except (OSError, StopIteration):
+        name = platform.processor() or platform.machine()
+    return f"{name}; {os.cpu_count()} cores; JAX {jax.__version__}"
+
+
 def _git_commit() -> str:
     try:
         return subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True,
@@ -283,7 +292,7 @@ def _git_commit() -> str:
 
 
 def document(start: calibration.CalibrationFile, names, theta, cov, cells, target, findings, loco_out, history,
-             cfg, seconds, trials, command) -> dict:
+             cfg, seconds, trials, command, commit) -> dict:
     sd = np.sqrt(np.diag(cov))
     lo, hi = _bounds(names)
     prior_sd = (hi - lo) / np.sqrt(12.0)
@@ -309,9 +318,9 @@ def document(start: calibration.CalibrationFile, names, theta, cov, cells, targe
         "findings": findings,
         "leave_one_course_out": loco_out,
         "provenance": {
-            "command": command, "commit": _git_commit(), "started_from": calibration.describe()["file"],
+            "command": command, "commit": commit, "started_from": calibration.describe()["file"],
             "date": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
-            "machine": f"{platform.processor() or platform.machine()}; {os.cpu_count()} cores; JAX {jax.__version__}",
+            "machine": _machine(),
             "seconds": round(seconds, 1), "trials": int(trials),
             "populations": cfg.populations, "riders_per_population": 2 * cfg.riders,
             "trials_per_rider_course_mode": cfg.trials, "population_seeds": f"{POPULATION_SEED}+p",
@@ -362,6 +371,7 @@ def fig_fit(doc, path):
 
 def main(args) -> int:
     t0 = time.perf_counter()
+    commit = _git_commit()   # the code the fit runs on
     start = calibration.active()
     names = tuple(args.fit) if args.fit else (FIT_QUICK if args.quick else FIT_DEFAULT)
     for n in names:
@@ -389,7 +399,7 @@ def main(args) -> int:
     loco_out = loco(sim, target, theta, J, cells, names)
     command = "pure-jax calibrate " + " ".join(sys.argv[2:]) if len(sys.argv) > 2 else "pure-jax calibrate"
     doc = document(start, names, theta, cov, cells, target, fnd, loco_out, history, cfg,
-                   time.perf_counter() - t0, sim.trials, command)
+                   time.perf_counter() - t0, sim.trials, command, commit)
     doc["residuals"] = dict(zip(residual_names(findings=findings), map(float, r)))
     doc["target"] = args.target or "the paper's Table II and text findings"
     write_yaml(args.out, doc)
