@@ -14,7 +14,10 @@ mode: a group holds half the riders, so the SE of a difference of group means is
 twice the pooled cell's); and no rider weaves at the node's defaults (riders found it
 natural): the amount by which each rider's mean sideways oscillation with shared control
 exceeds :data:`optimise.weave.WEAVE_AMPLITUDE`, summed over a population's riders, per
-0.05 m/s.
+0.05 m/s; shared control does not change Tc (each 1 % of change beyond 10 % one unit); and
+riders finish (the study's finished 478 of 480 trials: each 1 % of unfinished trials in a mode
+one unit; Tc is a mean over finished trials, so without this a fit could trade finishing for
+time).
 
 The simulated side: the study's protocol (:func:`optimise.study.run_protocol`) on
 ``populations`` populations of 20 riders drawn at study seeds ``POPULATION_SEED + p``
@@ -72,6 +75,8 @@ HALVING_SCALE = 0.05
 DAMPING = (0.01, 0.1, 1.0, 10.0)
 COURSE_STATS = ("Tc", "Ct", "Cm", "Ci")
 WEAVE_SCALE = 0.05   # m/s over the weave threshold, summed over a population's riders, per unit of residual
+TC_CHANGE, TC_CHANGE_SCALE = 0.10, 0.01   # "without changing Tc": each 1 % beyond 10 % is one unit
+UNFINISHED_SCALE = 0.01   # the study's riders finished 478 of 480 trials: each 1 % unfinished is one unit
 MIN_TRIALS = 512   # one chunk of trials_run's batches on two devices
 
 
@@ -130,7 +135,7 @@ def residual_names(cells_used=None, findings=True) -> list[str]:
     if cells_used is None and findings:
         names += [f"halving {c}" for c in study.COURSE_CODES]
         names += [f"groups {k} {m}" for k in ("Tc", "Ci") for m in study.MODES]
-        names += ["weave sc"]
+        names += ["weave sc", "tc change"] + [f"unfinished {m}" for m in study.MODES]
     return names
 
 
@@ -149,6 +154,10 @@ def residuals(cells: dict, target: dict, cells_used=None, findings=True) -> np.n
             for m in study.MODES:
                 r.append((mean[(k, "abu", m)] - mean[(k, "mwcu", m)]) / (2.0 * max(target[k][m][1], SE_FLOOR)))
         r.append(mean[("weave_excess", "sc")] / WEAVE_SCALE)
+        change = abs(mean[("Tc", "sc")] / mean[("Tc", "no_sc")] - 1.0)
+        r.append(max(change - TC_CHANGE, 0.0) / TC_CHANGE_SCALE)
+        for m in study.MODES:
+            r.append((1.0 - mean[("completed", m)]) / UNFINISHED_SCALE)
     r = np.asarray(r, np.float64)
     return np.where(np.isfinite(r), r, 1e3)   # a cell with no completed trial: far from any fit
 

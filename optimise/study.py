@@ -101,6 +101,8 @@ def population_cells(res, n_riders: int, groups=None, n_trials: int = N_TRIALS) 
                 out[(k, code, label)] = cell(x[k], np.broadcast_to((course == c) & (mode == m), shape[2:]))
         for c, code in enumerate(COURSE_CODES):
             out[(k, code)] = cell(x[k], np.broadcast_to(course == c, shape[2:]))
+    for m, label in enumerate(MODES):
+        out[("completed", label)] = cell(x["completed"], np.broadcast_to(mode == m, shape[2:]))
     if "weave" in res:   # per population: how far its riders' mean shared-control weave exceeds the threshold
         from optimise.weave import WEAVE_AMPLITUDE
         w = np.asarray(res["weave"], np.float64).reshape(shape)

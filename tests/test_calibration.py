@@ -165,6 +165,8 @@ def test_population_cells_by_hand():
     cells = study.population_cells(res, n_r, groups=[0, 1], n_trials=n_t)
     np.testing.assert_allclose(cells[("weavers", "sc")], [1, 0])
     np.testing.assert_allclose(cells[("weave_excess", "sc")], [0.10, 0.0], atol=1e-12)
+    # one of rider 1's four SC trials unfinished: rider means 1 and 0.75
+    np.testing.assert_allclose(cells[("completed", "sc")], [0.875, 1.0])
     # no SC: rider means 2.5 and 1.5 -> 2.0; population 1 doubles
     np.testing.assert_allclose(cells[("Ci", "no_sc")], [2.0, 4.0])
     np.testing.assert_allclose(cells[("Ci", "sc")], [1.0, 2.0])
@@ -208,17 +210,22 @@ def test_residuals_vanish_on_the_papers_own_table():
             for m in study.MODES:
                 cells[(k, g, m)] = np.array([1.0])
     cells[("weave_excess", "sc")] = np.array([0.0])
+    cells[("completed", "no_sc")] = cells[("completed", "sc")] = np.array([1.0])
     r = calibrate.residuals(cells, study.PAPER_TABLE_II)
     np.testing.assert_allclose(r, 0.0, atol=1e-12)
     cells[("Ci", "STW", "sc")] = np.array([0.6])          # ratio 0.6: 0.1 over the halving
     cells[("Ci", "STN")] = np.array([3.0 + 0.8])          # two SEs (0.4) over the paper
     cells[("Cm", "STW")] = np.array([0.1 + 0.1])          # SE 0.0 floored at 0.05: two floors over
     cells[("weave_excess", "sc")] = np.array([0.02, 0.04])  # populations' riders 0.03 m/s over on average
+    cells[("completed", "sc")] = np.array([0.95])           # 5 % unfinished
+    cells[("Tc", "sc")] = np.array([25.9 * 1.13])           # 13 % slower: 3 % beyond the 10 %
     r = dict(zip(calibrate.residual_names(), calibrate.residuals(cells, study.PAPER_TABLE_II)))
     assert r["halving STW"] == pytest.approx(0.1 / calibrate.HALVING_SCALE)
     assert r["Ci STN"] == pytest.approx(2.0)
     assert r["Cm STW"] == pytest.approx(2.0)
     assert r["weave sc"] == pytest.approx(0.03 / calibrate.WEAVE_SCALE)
+    assert r["unfinished sc"] == pytest.approx(5.0) and r["unfinished no_sc"] == 0.0
+    assert r["tc change"] == pytest.approx(3.0)
 
 
 class _LinearSim:
@@ -243,8 +250,9 @@ class _LinearSim:
                     for m in study.MODES:
                         cells[(k, g, m)] = np.array([1.0])
             cells[("weave_excess", "sc")] = np.array([0.0])
+            cells[("completed", "no_sc")] = cells[("completed", "sc")] = np.array([1.0])
             out.append(cells)
-        assert len(names) == len(study.CELLS) + 9
+        assert len(names) == len(study.CELLS) + 12
         return out
 
 
