@@ -5,7 +5,7 @@ the scan holds, in any mode, with any parameters inside the node's ranges.
 
 The loaders: course YAML (``world.course.parse_course`` / ``load_course``), rider CSV
 (``rider.profile.load_riders_csv``), parameter YAML (``params.load_params``), controller log
-NPZ (``papf.replay.load_log``). Each property starts from a valid file and breaks one part of
+NPZ (``papf.replay.load_log``), rider calibration YAML (``rider.calibration.load``). Each property starts from a valid file and breaks one part of
 it, or feeds text or bytes that are not a file of the kind at all.
 """
 from __future__ import annotations
@@ -239,6 +239,40 @@ def test_any_yaml_document_as_a_parameter_file_loads_or_is_refused(doc):
 @given(data=st.binary(max_size=200) | st.text(max_size=200))
 def test_any_bytes_or_text_as_a_parameter_file_are_refused_or_load(data):
     _reads_or_refuses(_load_params, data, ".yaml")
+
+
+# ------------------------------------------------------------------ rider calibration YAML
+
+def _load_calibration(path):
+    from pure_jax.rider import calibration
+    f = calibration.load(path)
+    for name, c in calibration.CONSTANTS.items():
+        assert c.lo <= getattr(f.values, name) <= c.hi
+    assert f.covariance.shape == (len(f.fitted),) * 2 and np.all(np.isfinite(f.covariance))
+    return f
+
+
+def _valid_calibration() -> dict:
+    from pure_jax.rider import calibration
+    with open(calibration.SHIPPED, encoding="utf-8") as fh:
+        return yaml.safe_load(fh)
+
+
+CALIBRATION_PLACES = [("format",), ("constants",), ("fitted",), ("covariance",), ("constants", "room_time"),
+                      ("constants", "room_time", "value"), ("constants", "torso_wn_min", "value"),
+                      ("fitted", 0), ("covariance", 0), ("covariance", 1, 1)]
+
+
+@FUZZ
+@given(place=st.sampled_from(CALIBRATION_PLACES), value=yaml_values | st.floats(-2, 8))
+def test_a_calibration_with_one_part_replaced_loads_or_is_refused(place, value):
+    _reads_or_refuses(_load_calibration, _dump(_replaced(_valid_calibration(), place, value)), ".yaml")
+
+
+@FUZZ
+@given(data=st.binary(max_size=200) | st.text(max_size=200) | yaml_values.map(_dump))
+def test_any_bytes_or_text_as_a_calibration_are_refused_or_load(data):
+    _reads_or_refuses(_load_calibration, data, ".yaml")
 
 
 # ------------------------------------------------------------------ controller log NPZ

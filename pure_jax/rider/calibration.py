@@ -118,10 +118,14 @@ class CalibrationFile(NamedTuple):
 
 def _finite(path, field, v) -> float:
     if isinstance(v, bool) or not isinstance(v, (int, float)):
-        raise InputError(path, field, f"not a number: {v!r}")
-    if not math.isfinite(float(v)):
-        raise InputError(path, field, f"not a finite number: {v!r}")
-    return float(v)
+        raise InputError(path, field, f"not a number: {str(v)[:40]!r}")
+    try:
+        x = float(v)
+    except OverflowError:
+        x = math.inf
+    if not math.isfinite(x):
+        raise InputError(path, field, f"not a finite number: {str(v)[:40]}")
+    return x
 
 
 def load(path) -> CalibrationFile:
@@ -154,7 +158,7 @@ def load(path) -> CalibrationFile:
     if not isinstance(consts, dict):
         raise InputError(path, "constants", "missing or not a mapping of name -> {value: ...}")
     for name in consts:
-        if name not in CONSTANTS:
+        if not isinstance(name, str) or name not in CONSTANTS:
             raise InputError(path, f"constants.{name}", f"unknown constant (known: {', '.join(NAMES)})")
     values = {}
     for name, c in CONSTANTS.items():
@@ -171,7 +175,8 @@ def load(path) -> CalibrationFile:
         raise InputError(path, "constants.torso_wn_min.value",
                          f"{values['torso_wn_min']:g} is above torso_wn_max {values['torso_wn_max']:g}")
     fitted = doc.get("fitted") or []
-    if not isinstance(fitted, list) or any(n not in CONSTANTS for n in fitted) or len(set(fitted)) != len(fitted):
+    if (not isinstance(fitted, list) or any(not isinstance(n, str) or n not in CONSTANTS for n in fitted)
+            or len(set(fitted)) != len(fitted)):
         raise InputError(path, "fitted", "expected a list of distinct constant names")
     cov = doc.get("covariance")
     if fitted:
