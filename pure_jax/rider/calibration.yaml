@@ -1,22 +1,22 @@
 format: pure-jax calibration 1
 constants:
   preferred_speed:
-    value: 0.788196
+    value: 0.844134
     lo: 0.4
     hi: 1.0
     unit: m/s
     reason: cruising speed of the average ABU on a clear straight; the study's riders took 20-34 s over 8-12 m courses with
       corners
-    sd: 0.11794814783389461
+    sd: 0.09890660508239767
     prior_sd: 0.17320508075688773
     identified: false
   reaction_delay:
-    value: 0.265629
+    value: 0.254178
     lo: 0.1
     hi: 0.45
     unit: s
     reason: mean perception-to-intent delay of the average ABU; human choice reaction times lie in 0.15-0.4 s
-    sd: 0.027298389878753205
+    sd: 0.0274753082522294
     prior_sd: 0.10103629710818451
     identified: true
   brake_judgement:
@@ -56,12 +56,12 @@ constants:
     reason: deceleration a rider plans to brake with; a seated rider on a ballbot accepts well under 0.1 g
     fitted: false
   lat_accel:
-    value: 0.397307
+    value: 0.415296
     lo: 0.15
     hi: 0.8
     unit: m/s^2
     reason: lateral acceleration a rider accepts in a turn
-    sd: 0.049732887102465116
+    sd: 0.03980499780341263
     prior_sd: 0.18763883748662838
     identified: true
   torso_wn:
@@ -70,7 +70,7 @@ constants:
     hi: 5.0
     unit: rad/s
     reason: bandwidth of the rider's torso control (average ABU)
-    sd: 0.6304729634947909
+    sd: 0.37818410971532596
     prior_sd: 0.7216878364870323
     identified: false
   torso_wn_min:
@@ -109,40 +109,40 @@ constants:
     reason: 'logit of the average ABU''s compliance (0: fights the controller''s counter-lean, 1: yields to it)'
     fitted: false
   anticipation:
-    value: 0.748884
+    value: 0.729346
     lo: 0.2
     hi: 1.2
     unit: s
     reason: how far beyond the reaction delay the rider predicts the robot's cross-track error; 0 s doubles collisions, beyond
       1 s riders overshoot
-    sd: 0.042024843210230825
+    sd: 0.06708463526124284
     prior_sd: 0.2886751345948129
     identified: true
   heading_lead:
-    value: 0.253978
+    value: 0.278481
     lo: 0.1
     hi: 1.0
     unit: m
     reason: how far beyond the lookahead the rider's heading point lies
-    sd: 0.05762641901243189
+    sd: 0.03437295291985351
     prior_sd: 0.2598076211353316
     identified: true
   room_time:
-    value: 0.150101
+    value: 0.149867
     lo: 0.04
     hi: 0.2
     unit: s
     reason: 'a spot with room x beside the robot is passed at x / room_time at most (0.05 m of room: 1.25 to 0.25 m/s)'
-    sd: 0.012821760197695242
+    sd: 0.002124517922796292
     prior_sd: 0.046188021535170064
     identified: true
   lateral_gain:
-    value: 0.619798
+    value: 0.720495
     lo: 0.2
     hi: 1.2
     unit: 1/s
     reason: sideways correction per m of predicted cross-track error
-    sd: 0.07087997416383748
+    sd: 0.1157061191954013
     prior_sd: 0.2886751345948129
     identified: true
   yaw_damping:
@@ -162,70 +162,70 @@ fitted:
 - heading_lead
 - lateral_gain
 covariance:
-- - 0.013911765577446259
-  - -0.0026448536143082275
-  - -0.00037943184234398596
-  - 0.001849233717228131
-  - -0.00019182460353705995
-  - -0.00029206840870354316
-  - -0.001096322536032558
-  - -0.0024284510907672005
-- - -0.0026448536143082292
-  - 0.0024733600595465413
-  - 0.0001508465733965322
-  - 0.00013819308233630633
-  - -0.00013938268704524731
-  - 0.004949028026415146
-  - -0.0012590025415069998
-  - 0.0003234036633616496
-- - -0.0003794318423439868
-  - 0.00015084657339653308
-  - 0.00016439753456720194
-  - 6.504090833213179e-05
-  - 0.00020028736439469964
-  - 0.0016049689508487565
-  - 0.00017223068776111384
-  - -0.00044722222339291923
-- - 0.0018492337172281322
-  - 0.00013819308233630715
-  - 6.504090833213108e-05
-  - 0.0017660874468444837
-  - -0.0004159776098382503
-  - 0.011540829017926359
-  - 0.00046829058095350617
-  - -0.0009943323110638345
-- - -0.00019182460353706234
-  - -0.00013938268704524542
-  - 0.00020028736439470018
-  - -0.00041597760983824944
-  - 0.0007452020899724154
-  - 0.00199629151416364
-  - 5.071170406678957e-05
-  - -0.00022833271579812147
-- - -0.0002920684087035315
-  - 0.004949028026415167
-  - 0.0016049689508487515
-  - 0.011540829017926356
-  - 0.0019962915141636325
-  - 0.39749615769790386
-  - 0.012337771539519557
-  - -0.020744525176195128
-- - -0.0010963225360325567
-  - -0.0012590025415069983
-  - 0.00017223068776111414
-  - 0.000468290580953508
-  - 5.071170406678965e-05
-  - 0.012337771539519586
-  - 0.0033208041681963714
-  - -0.0011627182503024687
-- - -0.002428451090767196
-  - 0.00032340366336164496
-  - -0.0004472222233929193
-  - -0.0009943323110638371
-  - -0.00022833271579812
-  - -0.020744525176195162
-  - -0.0011627182503024666
-  - 0.0050239707374662695
+- - 0.009782516528925372
+  - 4.9768422526918986e-05
+  - 6.17464882127148e-05
+  - -0.0033104977372359397
+  - -0.00041001067658066973
+  - 0.001942012101904988
+  - 0.0006476892623554459
+  - 0.004409112416315413
+- - 4.9768422526923e-05
+  - 0.0015844378501296843
+  - 4.7409025021877e-05
+  - 0.000892211537759016
+  - -0.0005215511249676937
+  - 0.0016786182321920887
+  - -0.0005147124293582546
+  - -0.00179754917154338
+- - 6.174648821271516e-05
+  - 4.740902502187699e-05
+  - 4.51357640428267e-06
+  - -2.5535391379925576e-06
+  - -3.6700820617951634e-05
+  - -0.0001642267459157297
+  - 1.0987719183713567e-05
+  - -1.5614568127889538e-05
+- - -0.0033104977372359293
+  - 0.0008922115377590185
+  - -2.5535391379923666e-06
+  - 0.004500348288133987
+  - -0.00010125225583243947
+  - 0.0020914311360514066
+  - -0.0005904957116633372
+  - -0.007233102037848847
+- - -0.00041001067658067304
+  - -0.000521551124967694
+  - -3.6700820617951654e-05
+  - -0.00010125225583243857
+  - 0.000754892563555025
+  - 0.002610683438734596
+  - -0.0003568032681818454
+  - 0.00025219430296736703
+- - 0.0019420121019049705
+  - 0.0016786182321920872
+  - -0.00016422674591572972
+  - 0.0020914311360514105
+  - 0.002610683438734592
+  - 0.14302322084117372
+  - -0.0034390765562561047
+  - 0.0034352635908969542
+- - 0.0006476892623554447
+  - -0.0005147124293582547
+  - 1.0987719183713547e-05
+  - -0.0005904957116633368
+  - -0.00035680326818184527
+  - -0.0034390765562561077
+  - 0.0011814998924304658
+  - 0.0010677990954138918
+- - 0.004409112416315403
+  - -0.0017975491715433835
+  - -1.5614568127889785e-05
+  - -0.007233102037848845
+  - 0.0002521943029673678
+  - 0.0034352635908969534
+  - 0.0010677990954138924
+  - 0.013387906019260412
 identified:
 - lat_accel
 - room_time
@@ -238,170 +238,170 @@ loose:
 - torso_wn
 cells:
 - cell: Tc no_sc
-  simulated: 34.3421328663826
-  low: 32.824963094936976
-  high: 35.85930263782822
+  simulated: 33.894395023584366
+  low: 32.47202835554081
+  high: 35.316761691627924
   paper: 25.9
   paper_se: 2.5
   within_2se: false
 - cell: Tc sc
-  simulated: 39.43678649862608
-  low: 38.575244743551124
-  high: 40.29832825370103
+  simulated: 38.87017514109611
+  low: 37.660554406402106
+  high: 40.07979587579012
   paper: 25.9
   paper_se: 2.6
   within_2se: false
 - cell: Tc STW
-  simulated: 36.00235855579376
-  low: 34.229146092297135
-  high: 37.77557101929039
+  simulated: 35.05991942882538
+  low: 33.47194976466256
+  high: 36.6478890929882
   paper: 26.3
   paper_se: 1.5
   within_2se: false
 - cell: Tc STN
-  simulated: 48.60542812347412
-  low: 48.20675940994534
-  high: 49.0040968370029
+  simulated: 48.54897856712342
+  low: 47.523530573943994
+  high: 49.57442656030285
   paper: 34.3
   paper_se: 3.7
   within_2se: false
 - cell: Tc ZZW
-  simulated: 29.151312792301177
-  low: 27.797693603233583
-  high: 30.50493198136877
+  simulated: 28.48798118829727
+  low: 27.280472163765417
+  high: 29.69549021282912
   paper: 19.6
   paper_se: 2.7
   within_2se: false
 - cell: Tc ZZN
-  simulated: 34.98098003864288
-  low: 33.08904972246685
-  high: 36.87291035481892
+  simulated: 34.442610514163974
+  low: 32.65790762891159
+  high: 36.22731339941636
   paper: 23.3
   paper_se: 2.8
   within_2se: false
 - cell: Ct no_sc
-  simulated: 1.709375
-  low: 1.145534116889435
-  high: 2.273215883110565
+  simulated: 1.721875
+  low: 1.32064459019945
+  high: 2.12310540980055
   paper: 0.7
   paper_se: 0.1
   within_2se: false
 - cell: Ct sc
-  simulated: 0.275
-  low: 0.17755788022811672
-  high: 0.37244211977188335
+  simulated: 0.253125
+  low: 0.11688498691960347
+  high: 0.3893650130803965
   paper: 0.3
   paper_se: 0.1
   within_2se: true
 - cell: Ct STW
-  simulated: 0.71875
-  low: 0.29230541119568143
-  high: 1.1451945888043187
+  simulated: 0.675
+  low: 0.27455095493281495
+  high: 1.0754490450671852
   paper: 0.2
   paper_se: 0.1
   within_2se: false
 - cell: Ct STN
-  simulated: 1.9375
-  low: 1.052437994705942
-  high: 2.822562005294058
+  simulated: 1.78125
+  low: 1.1168825735900418
+  high: 2.4456174264099584
   paper: 1.1
   paper_se: 0.1
   within_2se: false
 - cell: Ct ZZW
-  simulated: 0.30625
-  low: 0.12431454734671732
-  high: 0.4881854526532827
+  simulated: 0.39375000000000004
+  low: 0.2997521595048774
+  high: 0.4877478404951227
   paper: 0.2
   paper_se: 0.1
   within_2se: true
 - cell: Ct ZZN
-  simulated: 1.00625
-  low: 0.8076788874586398
-  high: 1.2048211125413604
+  simulated: 1.1
+  low: 0.9191550793651645
+  high: 1.2808449206348356
   paper: 0.6
   paper_se: 0.1
   within_2se: false
 - cell: Cm no_sc
-  simulated: 0.171875
-  low: 0.12487607975243867
-  high: 0.21887392024756133
+  simulated: 0.1875
+  low: 0.09707753968258225
+  high: 0.27792246031741774
   paper: 0.6
   paper_se: 0.1
   within_2se: false
 - cell: Cm sc
-  simulated: 0.0125
-  low: -0.015629117040352292
-  high: 0.0406291170403523
+  simulated: 0.021875
+  low: -0.007960434112034759
+  high: 0.051710434112034756
   paper: 0.2
   paper_se: 0.1
   within_2se: true
 - cell: Cm STW
-  simulated: 0.025
-  low: -0.0074807065906277725
-  high: 0.057480706590627775
+  simulated: 0.0375
+  low: -0.031401983663890444
+  high: 0.10640198366389045
   paper: 0.1
   paper_se: 0.0
   within_2se: false
 - cell: Cm STN
-  simulated: 0.00625
-  low: -0.013640289408023176
-  high: 0.026140289408023175
+  simulated: 0.0125
+  low: -0.027280578816046352
+  high: 0.05228057881604635
   paper: 0.6
   paper_se: 0.1
   within_2se: false
 - cell: Cm ZZW
-  simulated: 0.075
-  low: 0.01874176591929541
-  high: 0.13125823408070458
+  simulated: 0.06875
+  low: -0.013259764153383716
+  high: 0.1507597641533837
   paper: 0.2
   paper_se: 0.1
   within_2se: true
 - cell: Cm ZZN
-  simulated: 0.2625
-  low: 0.1796901216395536
-  high: 0.3453098783604464
+  simulated: 0.30000000000000004
+  low: 0.18288914692419048
+  high: 0.41711085307580964
   paper: 0.6
   paper_se: 0.2
   within_2se: true
 - cell: Ci no_sc
-  simulated: 2.225
-  low: 1.5442598696637841
-  high: 2.9057401303362163
+  simulated: 2.2843750000000003
+  low: 1.6582519836638254
+  high: 2.910498016336175
   paper: 2.5
   paper_se: 0.4
   within_2se: true
 - cell: Ci sc
-  simulated: 0.3125
-  low: 0.20355639815919632
-  high: 0.42144360184080365
+  simulated: 0.31875
+  low: 0.12831497739639847
+  high: 0.5091850226036014
   paper: 0.9
   paper_se: 0.2
   within_2se: false
 - cell: Ci STW
-  simulated: 0.79375
-  low: 0.2706442119657003
-  high: 1.3168557880342995
+  simulated: 0.7875
+  low: 0.2244490357540907
+  high: 1.3505509642459093
   paper: 0.6
   paper_se: 0.2
   within_2se: true
 - cell: Ci STN
-  simulated: 1.95625
-  low: 1.0419455136778102
-  high: 2.87055448632219
+  simulated: 1.8187499999999999
+  low: 1.0651031109665712
+  high: 2.5723968890334286
   paper: 3.0
   paper_se: 0.4
   within_2se: false
 - cell: Ci ZZW
-  simulated: 0.53125
-  low: 0.30301669317684815
-  high: 0.7594833068231519
+  simulated: 0.6000000000000001
+  low: 0.4250860419572897
+  high: 0.7749139580427105
   paper: 0.8
   paper_se: 0.2
   within_2se: true
 - cell: Ci ZZN
-  simulated: 1.7937500000000002
-  low: 1.4936328409337727
-  high: 2.0938671590662277
+  simulated: 2.0
+  low: 1.5418032476930206
+  high: 2.4581967523069794
   paper: 2.5
   paper_se: 0.5
   within_2se: true
@@ -413,111 +413,111 @@ findings:
 leave_one_course_out:
   STW:
     theta:
-      preferred_speed: 0.7881955910488477
-      lat_accel: 0.3973070167939659
-      room_time: 0.15010071575465908
-      anticipation: 0.7488835207186216
-      reaction_delay: 0.2656294061103646
+      preferred_speed: 0.8441342126186702
+      lat_accel: 0.4152961361296925
+      room_time: 0.14986680865277524
+      anticipation: 0.729345665394695
+      reaction_delay: 0.25417795785740555
       torso_wn: 5.0
-      heading_lead: 0.2539779576172845
-      lateral_gain: 0.6197984422364744
-    cost_on_three_courses: 182.91348811324164
+      heading_lead: 0.2784808888152973
+      lateral_gain: 0.7204950800396949
+    cost_on_three_courses: 165.87676477313363
     Ci:
-      predicted: 0.79375
-      low: -0.009665713303517398
-      high: 1.5971657133035173
+      predicted: 0.7875
+      low: 0.013880837972646498
+      high: 1.5611191620273535
       paper: 0.6
       paper_se: 0.2
       within_2se: true
     Tc:
-      predicted: 36.00235855579376
-      low: 32.494786603923004
-      high: 39.50993050766452
+      predicted: 35.05991942882538
+      low: 31.299405550143234
+      high: 38.82043330750753
       paper: 26.3
       paper_se: 1.5
       within_2se: false
   STN:
     theta:
-      preferred_speed: 0.7881955910488477
-      lat_accel: 0.3973070167939659
-      room_time: 0.15010071575465908
-      anticipation: 0.7488835207186216
-      reaction_delay: 0.2656294061103646
+      preferred_speed: 0.8441342126186702
+      lat_accel: 0.4152961361296925
+      room_time: 0.14986680865277524
+      anticipation: 0.729345665394695
+      reaction_delay: 0.25417795785740555
       torso_wn: 5.0
-      heading_lead: 0.2539779576172845
-      lateral_gain: 0.6197984422364744
-    cost_on_three_courses: 127.69834547111081
+      heading_lead: 0.2784808888152973
+      lateral_gain: 0.7204950800396949
+    cost_on_three_courses: 120.50813425249864
     Ci:
-      predicted: 1.95625
-      low: -0.28044982333050483
-      high: 4.192949823330505
+      predicted: 1.8187499999999999
+      low: 0.09212166490251672
+      high: 3.545378335097483
       paper: 3.0
       paper_se: 0.4
       within_2se: false
     Tc:
-      predicted: 48.60542812347412
-      low: 46.045934954526885
-      high: 51.164921292421354
+      predicted: 48.54897856712342
+      low: 46.50163695418107
+      high: 50.59632018006577
       paper: 34.3
       paper_se: 3.7
       within_2se: false
   ZZW:
     theta:
-      preferred_speed: 0.7854080113052581
-      lat_accel: 0.43909985323945355
-      room_time: 0.15183824499644752
-      anticipation: 0.7342349571684161
-      reaction_delay: 0.2186113364159786
+      preferred_speed: 0.8441342126186702
+      lat_accel: 0.4152961361296925
+      room_time: 0.14986680865277524
+      anticipation: 0.729345665394695
+      reaction_delay: 0.25417795785740555
       torso_wn: 5.0
-      heading_lead: 0.25775949833289985
-      lateral_gain: 0.7033119522148439
-    cost_on_three_courses: 236.74295034281576
+      heading_lead: 0.2784808888152973
+      lateral_gain: 0.7204950800396949
+    cost_on_three_courses: 207.67283840117125
     Ci:
-      predicted: 0.6625000000000001
-      low: 0.1897962021860155
-      high: 1.1352037978139846
+      predicted: 0.6000000000000001
+      low: 0.11929085711967174
+      high: 1.0807091428803284
       paper: 0.8
       paper_se: 0.2
       within_2se: true
     Tc:
-      predicted: 28.36014324426651
-      low: 26.54235438900426
-      high: 30.17793209952876
+      predicted: 28.48798118829727
+      low: 26.48536255323562
+      high: 30.490599823358917
       paper: 19.6
       paper_se: 2.7
       within_2se: false
   ZZN:
     theta:
-      preferred_speed: 0.8240607081845979
-      lat_accel: 0.41666496599578295
-      room_time: 0.15240830696647945
-      anticipation: 0.7381181646421955
-      reaction_delay: 0.25579998491753503
+      preferred_speed: 0.8441342126186702
+      lat_accel: 0.4152961361296925
+      room_time: 0.14986680865277524
+      anticipation: 0.729345665394695
+      reaction_delay: 0.25417795785740555
       torso_wn: 5.0
-      heading_lead: 0.3167006741022712
-      lateral_gain: 0.6350567917676753
-    cost_on_three_courses: 190.87356739230918
+      heading_lead: 0.2784808888152973
+      lateral_gain: 0.7204950800396949
+    cost_on_three_courses: 180.89919350861396
     Ci:
       predicted: 2.0
-      low: 1.2016063146412743
-      high: 2.7983936853587257
+      low: 0.9482539726587829
+      high: 3.051746027341217
       paper: 2.5
       paper_se: 0.5
       within_2se: true
     Tc:
-      predicted: 34.36237607002258
-      low: 30.553703498498926
-      high: 38.17104864154623
+      predicted: 34.442610514163974
+      low: 31.080762197699567
+      high: 37.80445883062838
       paper: 23.3
       paper_se: 2.8
       within_2se: false
 provenance:
-  command: pure-jax calibrate --calibration FIRST.yaml --iterations 3 --no-progress --out calibration.yaml
-  commit: 6fa9d98
-  started_from: FIRST.yaml, from pure-jax calibrate (4 iterations from the hand-set values of commit 1b564b8; docs/calibration.md)
-  date: 2026-12-24 20:12 UTC
-  machine: AMD EPYC (2 cores, shared with other jobs); JAX 0.10.2
-  seconds: 1335.9
+  command: pure-jax calibrate --iterations 3 --no-progress --out calibration.yaml
+  commit: '4484397'
+  started_from: the previous shipped fit (two earlier runs from the hand-set values; docs/calibration.md)
+  date: 2026-12-24 20:34 UTC
+  machine: AMD EPYC; 2 cores; JAX 0.10.2
+  seconds: 633.7
   trials: 40960
   populations: 4
   riders_per_population: 20
@@ -528,99 +528,102 @@ provenance:
   history:
   - iteration: 0
     theta:
-    - 1.0
-    - 0.385812
-    - 0.137262
-    - 0.672084
-    - 0.290735
+    - 0.788196
+    - 0.397307
+    - 0.150101
+    - 0.748884
+    - 0.265629
     - 5.0
-    - 0.346877
-    - 0.524239
-    cost: 1549.7272082296531
+    - 0.253978
+    - 0.619798
+    cost: 518.5636065240533
     trial_costs:
-    - 1931.069930413812
-    - 744.6837213206286
-    - 607.6724109810659
-    - 969.7051171931528
+    - 1269.2090158267115
+    - 870.8818228186972
+    - 527.7128173010756
+    - 514.801598389796
     accepted: true
   - iteration: 1
     theta:
-    - 0.7401220881452382
-    - 0.3859653191314141
-    - 0.15497438335648647
-    - 0.7179666152576792
-    - 0.3013648457060939
+    - 0.8108240080573542
+    - 0.40491856311416685
+    - 0.15002697133627427
+    - 0.7370552387977617
+    - 0.2566806759809982
     - 5.0
-    - 0.2997216099462144
-    - 0.585239306619546
-    cost: 607.6724109810659
+    - 0.2625159784653171
+    - 0.6435071154550491
+    cost: 514.801598389796
     trial_costs:
-    - 4320.649934851143
-    - 1243.5543438365044
-    - 481.2960353931429
-    - 467.79590807091574
+    - 827.3027836808232
+    - 2011.5985567459718
+    - 647.2783078014503
+    - 489.4522013970316
     accepted: true
   - iteration: 2
     theta:
-    - 0.7443041496076294
-    - 0.4134074047766863
-    - 0.15846095597567306
-    - 0.7343285109894877
-    - 0.28275628745059944
+    - 0.8358783958835193
+    - 0.407821754669859
+    - 0.1499127182788408
+    - 0.7298491888486726
+    - 0.2619576607087545
     - 5.0
-    - 0.2686304842865225
-    - 0.6010909525087944
-    cost: 467.79590807091574
+    - 0.2680522493212571
+    - 0.6749613857740719
+    cost: 489.4522013970315
     trial_costs:
-    - 3804.3967377081985
-    - 3312.4874667721024
-    - 1270.4167082875613
-    - 434.140796640265
+    - 12102.90162015895
+    - 6075.406202872385
+    - 565.3672443336468
+    - 456.4333018227524
     accepted: true
   - iteration: 3
     theta:
-    - 0.7881955910488477
-    - 0.3973070167939659
-    - 0.15010071575465908
-    - 0.7488835207186216
-    - 0.2656294061103646
+    - 0.8441342126186702
+    - 0.4152961361296925
+    - 0.14986680865277524
+    - 0.729345665394695
+    - 0.25417795785740555
     - 5.0
-    - 0.2539779576172845
-    - 0.6197984422364744
-    cost: 434.140796640265
+    - 0.2784808888152973
+    - 0.7204950800396949
+    cost: 456.4333018227524
   method: Levenberg-Marquardt, forward-difference Jacobian under common random numbers
 residuals:
-  Tc no_sc: 3.37685314655304
-  Tc sc: 5.206456345625415
-  Tc STW: 6.468239037195841
-  Tc STN: 3.866331925263276
-  Tc ZZW: 3.5375232564078423
-  Tc ZZN: 4.171778585229601
-  Ct no_sc: 10.09375
-  Ct sc: -0.24999999999999967
-  Ct STW: 5.1875
-  Ct STN: 8.374999999999998
-  Ct ZZW: 1.0625
-  Ct ZZN: 4.062500000000001
-  Cm no_sc: -4.281249999999999
-  Cm sc: -1.875
-  Cm STW: -1.5000000000000002
-  Cm STN: -5.9375
-  Cm ZZW: -1.25
-  Cm ZZN: -1.6874999999999998
-  Ci no_sc: -0.6874999999999998
-  Ci sc: -2.9375
-  Ci STW: 0.9687499999999999
-  Ci STN: -2.6093749999999996
-  Ci ZZW: -1.3437500000000002
-  Ci ZZN: -1.4124999999999996
+  Tc no_sc: 3.197758009433747
+  Tc sc: 4.988528900421582
+  Tc STW: 5.839946285883587
+  Tc STN: 3.8510752884117356
+  Tc ZZW: 3.291844884554543
+  Tc ZZN: 3.979503755058562
+  Ct no_sc: 10.21875
+  Ct sc: -0.46875
+  Ct STW: 4.75
+  Ct STN: 6.812499999999999
+  Ct ZZW: 1.9375000000000002
+  Ct ZZN: 5.000000000000001
+  Cm no_sc: -4.124999999999999
+  Cm sc: -1.78125
+  Cm STW: -1.25
+  Cm STN: -5.875
+  Cm ZZW: -1.3125
+  Cm ZZN: -1.4999999999999996
+  Ci no_sc: -0.5390624999999993
+  Ci sc: -2.90625
+  Ci STW: 0.9375
+  Ci STN: -2.953125
+  Ci ZZW: -0.9999999999999998
+  Ci ZZN: -1.0
   halving STW: 0.0
   halving STN: 0.0
   halving ZZW: 0.0
   halving ZZN: 0.0
-  groups Tc no_sc: -0.7225950622558599
-  groups Tc sc: -0.4050887005451396
-  groups Ci no_sc: -2.671875
-  groups Ci sc: 0.25000000000000006
+  groups Tc no_sc: -0.6878344130516041
+  groups Tc sc: -0.4514090212491845
+  groups Ci no_sc: -2.1640625000000004
+  groups Ci sc: 0.5
   weave sc: 0.0
+  tc change: 4.680244665967645
+  unfinished no_sc: 0.0
+  unfinished sc: 5.937499999999996
 target: the paper's Table II and text findings
