@@ -10,8 +10,8 @@ A deliberate change of a model changes them: rerun the script and commit the fil
 
 The bounds below sit between two measured effects on this batch: a change of eta by 1e-6
 (relative) moved positions by at most 1e-6 m and velocities by 7e-6 m/s, and each metric by
-at most 1.2e-6; a change of eta by 1 % moved positions by 1.2e-3 m, velocities by 1.9e-2 m/s,
-intrusiveness by 3.7e-4, progress by 1.1e-3 m. So float rounding (a reordered sum, another
+at most 1.2e-6; a change of eta by 1 % moved positions by 5.6e-4 m, velocities by 8.1e-4 m/s,
+intrusiveness by 1.9e-4, progress by 4.6e-4 m. So float rounding (a reordered sum, another
 kernel) stays within them and a 1 % change of a tuned parameter does not:
 :func:`test_a_one_percent_change_of_eta_breaks_the_bounds` runs eta x 1.01 and asserts it.
 """
@@ -30,7 +30,7 @@ _spec.loader.exec_module(loop_reference)
 #: Largest absolute difference allowed from the reference, per figure (units of the figure).
 BOUNDS = {
     "pos": 1e-4,                  # m, every trial at every scan period
-    "vel": 2e-3,                  # m/s
+    "vel": 2e-4,                  # m/s
     # counts: equal
     "Ci": 0.0, "Ct": 0.0, "Cm": 0.0, "failures": 0.0, "completed": 0.0, "fell": 0.0, "diverged": 0.0,
     "alarm_fraction": 1e-6,       # the same ticks (one tick is 1/1200 of a 6 s trial)
