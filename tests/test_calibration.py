@@ -331,3 +331,20 @@ def test_lateral_amplitude_of_known_signals():
     # only the trial's own samples count
     v = np.stack([np.full_like(t, 0.5), np.where(t < 15, 0.0, 0.3 * np.sin(2 * np.pi * t))], 1)
     assert lateral_amplitude(v, int(15 * hz), hz) < 1e-6
+
+
+def test_randomise_flag_reaches_the_calibration(tmp_path):
+    """``--randomise-calibration`` on tune and evaluate asks the calibration for per-rider draws:
+    a file without a covariance is refused before any work."""
+    doc = _shipped_doc()
+    doc.pop("fitted", None)
+    doc.pop("covariance", None)
+    path = _write(tmp_path, doc)
+    for argv in (["evaluate", "--json", str(tmp_path / "e.json")], ["tune", "--out", str(tmp_path / "t")]):
+        p = subprocess.run([sys.executable, "-m", "pure_jax.cli", *argv, "--calibration", path,
+                            "--randomise-calibration"], capture_output=True, text=True, timeout=120)
+        assert p.returncode == 2, p.stderr
+        assert p.stderr.strip().splitlines() == [
+            f"pure-jax: error: {path}: fitted: --randomise-calibration needs a file with fitted constants and their "
+            "covariance"]
+    assert calibration.load(calibration.SHIPPED).fitted, "the shipped file carries a covariance to draw from"
