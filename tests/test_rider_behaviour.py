@@ -257,7 +257,7 @@ def test_heading_point_lies_where_the_rider_means_to_ride_not_where_the_node_slo
     straight it is about to leave."""
     from pure_jax.rider import behaviour as B
     course = make_course([[0, 0], [3, 0], [3, 3]])
-    p = make_profile()
+    p = make_profile(heading_lead=0.5, preview=1.0)   # the geometry below, whatever the calibration
     # jitted: op by op, the planning compiled each of its ~240 operations apart (20 s)
     rs = jax.jit(init_rider)(p, course)._replace(progress=jnp.float32(1.9))
     new, pl = jax.jit(B.plan)(p, rs, obs_at(jnp.array([1.9, 0.0], jnp.float32), jnp.array([0.1, 0.0], jnp.float32)),
