@@ -119,28 +119,9 @@ def run(vary=(), n_riders: int = 40, progress: bool = True, courses=None) -> dic
     courses = world_course.stack_courses(specs)
     modes = (sim.MODE_NO_SC, sim.MODE_SC)
     table = trials.trial_table(2 * n_riders, len(specs), 1, modes)
-    keys = trials.trial_keys(TRIAL_SEED, table)
-    cfg = sim.SimConfig()
-    hz = cfg.control_hz / cfg.scan_every
-    amp = np.full(len(table.rider), np.nan)
-    res_all = []
-    chunk = 512
-    from tqdm.auto import tqdm
-    bar = tqdm(total=len(amp), desc="weave", unit="trial", disable=not progress, leave=False)
-    for i in range(0, len(amp), chunk):
-        idx = np.arange(i, min(i + chunk, len(amp)))
-        pad = np.concatenate([idx, np.full(chunk - len(idx), idx[-1])])
-        res, traj = sim.batched_rollout(cfg, P.controller_params(values), jnp.asarray(table.mode[pad], jnp.int32),
-                                        trials.take(profiles, table.rider[pad]), trials.take(courses, table.course[pad]),
-                                        keys[pad], record=True)
-        vel, done = (np.asarray(a) for a in jax.device_get((traj.vel, traj.done)))
-        for j, t in enumerate(idx):
-            n_valid = int(np.argmax(done[j])) + 1 if done[j].any() else len(done[j])
-            amp[t] = lateral_amplitude(vel[j], n_valid, hz)
-        res_all.append(jax.tree.map(lambda x: np.asarray(x)[:len(idx)], jax.device_get(res)._asdict()))
-        bar.update(len(idx))
-    bar.close()
-    res = {k: np.concatenate([r[k] for r in res_all]) for k in res_all[0]}
+    res = trials.run_trials(sim.SimConfig(), P.controller_params(values), profiles, courses, table, TRIAL_SEED,
+                            desc="weave", progress=progress, weave=True)
+    amp = res["weave"]
     group = np.repeat(np.arange(2), n_riders)
     out = {"vary": list(vary), "params": values, "courses": [s.name for s in specs], "riders_per_group": n_riders,
            "weave_amplitude_threshold": WEAVE_AMPLITUDE, "calibration": calibration.describe(), "modes": {}}
