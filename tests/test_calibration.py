@@ -200,9 +200,11 @@ def test_parse_seeds():
 
 
 # ---------------------------------------------------------------- the fit, known answers
-def test_residuals_vanish_on_the_papers_own_table():
-    cells = {(k, c): np.array([m]) for k, cols in study.PAPER_TABLE_II.items() for c, (m, _) in cols.items()}
-    for c in study.COURSE_CODES:   # the paper halves on every course; groups equal
+def _meet_every_finding(cells):
+    """Adds to ``cells`` the per-course, per-group, weave and finishing cells of a table that
+    meets every text finding: shared control at 0.4 of none on every course, the groups
+    equal, no weave, every trial finished."""
+    for c in study.COURSE_CODES:
         cells[("Ci", c, "sc")] = np.array([0.4])
         cells[("Ci", c, "no_sc")] = np.array([1.0])
     for k in ("Tc", "Ci"):
@@ -211,6 +213,12 @@ def test_residuals_vanish_on_the_papers_own_table():
                 cells[(k, g, m)] = np.array([1.0])
     cells[("weave_excess", "sc")] = np.array([0.0])
     cells[("completed", "no_sc")] = cells[("completed", "sc")] = np.array([1.0])
+    return cells
+
+
+def test_residuals_vanish_on_the_papers_own_table():
+    cells = {(k, c): np.array([m]) for k, cols in study.PAPER_TABLE_II.items() for c, (m, _) in cols.items()}
+    _meet_every_finding(cells)
     r = calibrate.residuals(cells, study.PAPER_TABLE_II)
     np.testing.assert_allclose(r, 0.0, atol=1e-12)
     cells[("Ci", "STW", "sc")] = np.array([0.6])          # ratio 0.6: 0.1 over the halving
@@ -242,15 +250,7 @@ class _LinearSim:
             cells = {}
             for i, (k, c) in enumerate(study.CELLS):
                 cells[(k, c)] = np.array([y[i]])
-            for c in study.COURSE_CODES:
-                cells[("Ci", c, "sc")] = np.array([0.4])
-                cells[("Ci", c, "no_sc")] = np.array([1.0])
-            for k in ("Tc", "Ci"):
-                for g in rider_profile.GROUPS:
-                    for m in study.MODES:
-                        cells[(k, g, m)] = np.array([1.0])
-            cells[("weave_excess", "sc")] = np.array([0.0])
-            cells[("completed", "no_sc")] = cells[("completed", "sc")] = np.array([1.0])
+            _meet_every_finding(cells)
             out.append(cells)
         assert len(names) == len(study.CELLS) + 12
         return out
