@@ -47,7 +47,7 @@ from pure_jax.dynamics import Command
 from pure_jax.params import ControllerParams
 from pure_jax.rider import behaviour, mapping
 from pure_jax.rider import profile as rider_profile
-from pure_jax.world import collisions, scan as world_scan
+from pure_jax.world import collisions, route, scan as world_scan
 
 #: Largest yaw rate the low-level yaw loop is asked for at full spin command (rad/s).
 MAX_YAW_RATE = 1.2
@@ -101,8 +101,7 @@ class LoopForm(NamedTuple):
 
     * ``"exact"``: a temperature of 0 (or less) known when tracing. The exact controller alone,
       with the exact loop's own forms: the scan of what matters (:func:`_scan_what_matters`),
-      the reduced model's derivative as per-rider scalars (the loop ran 0.88x the time), the
-      contact selection over lanes (:func:`_smallest`).
+      and the reduced model's derivative as per-rider scalars (the loop ran 0.88x the time).
     * ``"smooth"``: the smooth controller alone: a positive temperature known when tracing, or a
       traced one with ``SimConfig.smooth_only`` (it must then be > 0).
     * ``"select"``: a traced temperature: both forms, selected by ``T > 0`` (papf.tick_prepared).
@@ -204,15 +203,14 @@ class TrialResult(NamedTuple):
 
 
 def route_length(course) -> jax.Array:
-    seg = jnp.diff(course.route, axis=0)
-    valid = jnp.arange(seg.shape[0]) < course.route_len - 1
-    return reductions.sum(jnp.sqrt(reductions.sum(seg * seg, axis=-1) + 1e-12) * valid)
+    """The route's length (m): :func:`pure_jax.world.route.length`."""
+    return route.length(route.from_course(course))
 
 
 def route_progress(course, pos) -> jax.Array:
-    """Arc length of the projection of ``pos`` onto the route polyline (nearest segment): the
-    loop's :func:`_route_progress` of the course's :func:`_geometry`."""
-    return _route_progress(_geometry(course), pos)
+    """Arc length of the route point nearest ``pos`` (the loop's progress metric):
+    :func:`pure_jax.world.route.progress`."""
+    return route.progress(route.from_course(course), pos)
 
 
 def _float():
@@ -315,35 +313,15 @@ class _Geo(NamedTuple):
     box_c: Any      # (B,) cos box_yaw
     box_s: Any      # (B,) sin box_yaw
     box_rho: Any    # (B,) half diagonal of each box (radius of its bounding circle)
-    route_a: Any    # (R-1, 2) segment starts
-    route_ab: Any   # (R-1, 2) segment vectors
-    seg_len2: Any   # (R-1,)
-    seg_len: Any    # (R-1,)
-    cum: Any        # (R-1,) arc length at each segment start
-    valid: Any      # (R-1,) bool
+    route: route.Route
     route_len: Any  # () m, at least 1 mm
 
 
 def _geometry(course) -> _Geo:
-    a, b = course.route[:-1], course.route[1:]
-    ab = b - a
-    seg_len2 = reductions.sum(ab * ab, axis=-1) + 1e-9
-    valid = jnp.arange(ab.shape[0]) < course.route_len - 1
-    seg_len = jnp.sqrt(seg_len2)
-    cum = jnp.concatenate([jnp.zeros(1), jnp.cumsum(seg_len * valid)])[:-1]
     half = course.box_half
-    return _Geo(jnp.cos(course.box_yaw), jnp.sin(course.box_yaw), jnp.sqrt(reductions.sum(half * half, -1)), a, ab,
-                seg_len2, seg_len, cum, valid, jnp.maximum(route_length(course), 1e-3))
-
-
-def _route_progress(g: _Geo, pos):
-    """:func:`route_progress` from the route geometry a rollout computes once (:func:`_geometry`)."""
-    u = jnp.clip(reductions.sum((pos - g.route_a) * g.route_ab) / g.seg_len2, 0.0, 1.0)
-    closest = g.route_a + u[:, None] * g.route_ab
-    d2 = reductions.sum((pos - closest) ** 2)
-    d2 = jnp.where(g.valid, d2, jnp.inf)
-    i = jnp.argmin(d2)
-    return g.cum[i] + u[i] * g.seg_len[i]
+    r = route.from_course(course)
+    return _Geo(jnp.cos(course.box_yaw), jnp.sin(course.box_yaw), jnp.sqrt(reductions.sum(half * half, -1)), r,
+                jnp.maximum(route.length(r), 1e-3))
 
 
 def _scan_boxes(cfg: SimConfig, params, g: _Geo, course, pose, speed):
@@ -456,48 +434,23 @@ def _scan_what_matters(cfg: SimConfig, params, boxes, near, n_strip, pose, angle
     return world_scan.scan_ordered(*boxes, pose, angles, more)
 
 
-def _contact_boxes(cfg: SimConfig, g: _Geo, course, pos, speed, lanes: bool = False):
+def _contact_boxes(cfg: SimConfig, g: _Geo, course, pos, speed):
     """The ``cfg.contact_boxes`` boxes nearest the robot (signed distance): every box the disc
     can touch during the period when the next nearest lies beyond ROBOT_RADIUS plus the
     period's reach (then the contacts, collision classes and penalty are the full course's).
-    Returns (indices (k,), exact ()). ``lanes``: by :func:`_smallest`'s rounds over lanes (the
-    exact loop's form), else by :func:`_smallest_argmin` (the same choice)."""
+    Returns (indices (k,), exact ())."""
     k = cfg.contact_boxes
     sd, _ = collisions.box_distance_trig(course.box_center, course.box_half, g.box_c, g.box_s, course.box_mask, pos)
-    nearest, idx = (_smallest if lanes else _smallest_argmin)(sd, k + 1)
+    nearest, idx = _smallest(sd, k + 1)
     reach = cfg.scan_every * cfg.dt * (speed + SPEED_MARGIN) + CULL_MARGIN
     return idx[:k], nearest[k] > collisions.ROBOT_RADIUS + reach
 
 
 def _smallest(x, k: int):
     """The ``k`` smallest of ``x`` (1-D) and their indices, smallest first, ties by lower index:
-    ``top_k(-x, k)``'s choice (inside the compiled loop XLA:CPU turns top_k into a full sort
-    of every row, about 2 ms a period at batch 512 for 9 of 72 boxes).
-
-    By k rounds, each the least entry after the one taken last (in the order of value, then
-    index), over :func:`reductions.lanes`' rows first: each round is one vector loop across
-    the lanes and a short one over them, with nothing written back between rounds. (k rounds
-    of ``argmin``, each masking the entry it took, ran the loop 1.03x slower: XLA:CPU reduces
-    along the 72 boxes one element at a time.)"""
-    n = x.shape[0]
-    # +inf entries (masked boxes) rank after every finite one, by index; the padding after them
-    sx = jax.lax.stop_gradient(x)    # (no derivative through the choice; x[idx] has one)
-    key, flat = reductions.lanes(jnp.where(sx == jnp.inf, jnp.finfo(x.dtype).max, sx), jnp.inf)
-    big = jnp.iinfo(jnp.int32).max
-    last_v, last_i = jnp.array(-jnp.inf, x.dtype), jnp.int32(-1)
-    idx = []
-    for _ in range(k):
-        after = (key > last_v) | ((key == last_v) & (flat > last_i))
-        last_v, last_i = reductions.lanes_first(jnp.where(after, key, jnp.inf), jnp.where(after, flat, big))
-        idx.append(jnp.minimum(last_i, n - 1))   # (k <= n: never the padding)
-    idx = jnp.stack(idx)
-    return x[idx], idx
-
-
-def _smallest_argmin(x, k: int):
-    """:func:`_smallest`'s choice by k rounds of ``argmin``, each masking the entry it took: the
-    smooth loops' form (with :func:`_smallest` their objective and its forward gradient ran
-    1.05x to 1.09x slower, ``python -m pure_jax.bench.ab``)."""
+    ``top_k(-x, k)``'s choice by k rounds of ``argmin``, each masking the entry it took (inside
+    the compiled loop XLA:CPU turns top_k into a full sort of every row, about 2 ms a period at
+    batch 512 for 9 of 72 boxes)."""
     iota = jnp.arange(x.shape[0])
     # +inf entries (masked boxes) rank below the taken ones (+inf), so none is taken twice
     key = jnp.where(x == jnp.inf, jnp.finfo(x.dtype).max, x)
@@ -615,7 +568,7 @@ def _control_tick(inp: _TickInputs, carry, draw):
         peak_speed=jnp.maximum(a.peak_speed, speed),
         lag=a.lag + dt * (1.0 - s.progress / route_len),
     )
-    progress = jnp.maximum(s.progress, _route_progress(g, new_obs.pos))
+    progress = jnp.maximum(s.progress, route.progress(g.route, new_obs.pos))
     new = LoopState(phys, force, ctrl, rider_state, coll, s.ranges, out.vel_cmd, sign, t, finished, finish_time,
                     done, progress, acc, s.key, s.cull_misses, s.boxes_scanned)
     # Each part keeps the dtype it started with (modules may fix float32 for their state).
@@ -670,7 +623,7 @@ def _scan_period(tr: _Trial, s: LoopState) -> LoopState:
     features = papf.prepare_scan(params, ranges, angles, tr.temperature, split)
     s = s._replace(ranges=ranges.astype(s.ranges.dtype), key=key)
     if contacts_culled:
-        cidx, contacts_exact = _contact_boxes(cfg, g, course, pose.pos, speed, lanes=form.exact)
+        cidx, contacts_exact = _contact_boxes(cfg, g, course, pose.pos, speed)
         exact = exact & contacts_exact
         boxes = _Boxes(course.box_center[cidx], course.box_half[cidx], g.box_c[cidx], g.box_s[cidx],
                        course.box_mask[cidx])

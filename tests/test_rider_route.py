@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from pure_jax.rider import behaviour as B
-from pure_jax.world import course as world_course
+from pure_jax.world import course as world_course, route
 
 
 @pytest.fixture(scope="module")
@@ -24,7 +24,7 @@ def test_corner_cut_from_the_room_at_the_inside_corner(st_narrow):
 
 
 def test_reference_arc_passes_cut_inside_the_vertex_and_joins_the_legs_smoothly(st_narrow):
-    r = B._route(st_narrow)
+    r = route.from_course(st_narrow)
     cut = jnp.full(r.a.shape[0] - 1, 0.08, jnp.float32)
     k = B._corners(r, cut)
     v_s = float(k.vertex_s[0])                       # first corner: (3, 0), left turn to +y

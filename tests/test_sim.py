@@ -11,7 +11,7 @@ import shared_runs
 from optimise import trials
 from pure_jax import params as P
 from pure_jax import sim
-from pure_jax.world import course as world_course
+from pure_jax.world import course as world_course, route
 
 
 def test_route_progress_by_hand():
@@ -43,7 +43,7 @@ def test_loop_route_progress_is_route_progress():
         lo, hi = np.min(np.asarray(c.route), 0) - 1.0, np.max(np.asarray(c.route), 0) + 1.0
         pts = jnp.asarray(np.concatenate([rng.uniform(lo, hi, (500, 2)), np.asarray(c.route)[:3]]).astype(np.float32))
         g = sim._geometry(c)
-        loop = jax.jit(jax.vmap(lambda p: sim._route_progress(g, p)))
+        loop = jax.jit(jax.vmap(lambda p: route.progress(g.route, p)))
         ref = np.asarray(jax.jit(jax.vmap(lambda p: sim.route_progress(c, p)))(pts))
         got = np.asarray(loop(pts))
         np.testing.assert_allclose(got, ref, rtol=3e-7, atol=1e-6)

@@ -88,7 +88,9 @@ import jax.numpy as jnp
 from pure_jax import reductions
 from pure_jax.params import LIVE_PARAMS
 from pure_jax.rider.profile import RiderProfile, TesRanges, tes_ranges, torso_inertia, trunk_model
+from pure_jax.world import route
 from pure_jax.world.collisions import ROBOT_RADIUS, box_distance_trig
+from pure_jax.world.scan import box_frames, ray_box_distances, slab_entry
 
 PROGRESS_WINDOW = 0.5      # m of route searched ahead of the last progress per tick
 CARROT_MIN = 0.15          # m, lookahead at standstill
@@ -128,7 +130,7 @@ class RiderState(NamedTuple):
     desired_lean: Any   # (2,) rad (pitch, roll) the torso is steered to (diagnostic)
     room_s: Any         # (ROOM_SAMPLES,) m arc length of the route points the room is known at
     room: Any           # (ROOM_SAMPLES,) m room beside the robot there (clearance less the radius)
-    route: Any          # _Route: the route polyline (planned once)
+    route: Any          # route.Route: the route polyline (planned once)
     corners: Any        # _Corners: its rounded corners (planned once, cut by plan_corner_cuts)
     seen_dist: Any      # () m: the box ahead at the last look (PERCEPTION_RANGE: nothing ahead)
     seen_origin: Any    # (2,) where the robot was then
@@ -177,56 +179,7 @@ def _rot(yaw, v):
     return jnp.stack([c * v[0] - s * v[1], s * v[0] + c * v[1]])
 
 
-# ---------------------------------------------------------------- route geometry
-class _Route(NamedTuple):
-    a: Any        # (S, 2) segment starts
-    dir: Any      # (S, 2) unit directions (0 for empty / padding)
-    cum: Any      # (S + 1,) arc length at each vertex
-    valid: Any    # (S,) bool
-    last: Any     # () int32 index of the last valid segment (0 if none)
-
-
-def _route(course) -> _Route:
-    pts = jnp.asarray(course.route, jnp.float32)
-    n = jnp.asarray(course.route_len, jnp.int32)
-    a, b = pts[:-1], pts[1:]
-    vec = b - a
-    length = jnp.sqrt(reductions.sum(vec * vec, axis=-1))
-    idx = jnp.arange(a.shape[0])
-    valid = (idx < n - 1) & (length > 1e-6)
-    length = jnp.where(valid, length, 0.0)
-    d = jnp.where(valid[:, None], vec / jnp.maximum(length, 1e-6)[:, None], 0.0)
-    cum = jnp.concatenate([jnp.zeros(1, jnp.float32), jnp.cumsum(length)])
-    last = jnp.max(jnp.where(valid, idx, 0))
-    return _Route(a, d, cum, valid, last)
-
-
-def _segment_at(r: _Route, s):
-    # the valid segment whose start is the last one at or before s
-    starts = jnp.where(r.valid & (r.cum[:-1] <= s), jnp.arange(r.a.shape[0]), -1)
-    i = jnp.max(starts)
-    first = jnp.argmax(r.valid)
-    return jnp.where(i < 0, first, i)
-
-
-def _point_at(r: _Route, s):
-    i = _segment_at(r, s)
-    return r.a[i] + r.dir[i] * (s - r.cum[i]), r.dir[i]
-
-
-def _project(r: _Route, p, s_prev, window):
-    """Arc length of the nearest route point in [s_prev, s_prev + window]."""
-    idx = jnp.arange(r.a.shape[0])
-    lo = jnp.maximum(r.cum[:-1], s_prev)
-    hi = jnp.where(idx == r.last, s_prev + window, jnp.minimum(r.cum[1:], s_prev + window))
-    ok = r.valid & (lo <= hi)
-    s = jnp.clip(r.cum[:-1] + reductions.sum((p - r.a) * r.dir, axis=-1), lo, hi)
-    q = r.a + r.dir * (s - r.cum[:-1])[:, None]
-    dist = jnp.where(ok, reductions.sum((p - q) ** 2, axis=-1), jnp.inf)
-    best = jnp.argmin(dist)
-    return jnp.where(jnp.any(ok), s[best], s_prev)
-
-
+# ---------------------------------------------------------------- the rider's line
 class _Corners(NamedTuple):
     """The rider's rounded corners, one per route vertex between two valid segments, (S-1,)."""
     vertex_s: Any    # arc length of the vertex along the polyline
@@ -238,7 +191,7 @@ class _Corners(NamedTuple):
     d0: Any          # (S-1, 2) incoming direction
 
 
-def _corners(r: _Route, cut) -> _Corners:
+def _corners(r: route.Route, cut) -> _Corners:
     """Each corner rounded by an arc whose midpoint lies ``cut`` (S-1,) inside the vertex.
 
     A rider in a narrow path does not ride the polyline's sharp corner: they round it,
@@ -276,8 +229,7 @@ def plan_corner_cuts(course):
     The inner corner of a 0.70 m path's 90 degree turn is 0.495 m from the vertex: cut
     0.495 - 0.30 - 0.12 = 0.075 m, radius 0.18 m; a 0.80 m path's: 0.146 m, radius 0.35 m.
     """
-    from pure_jax.world.scan import ray_box_distances
-    r = _route(course)
+    r = route.from_course(course)
     w = r.dir[1:] - r.dir[:-1]
     w = w / jnp.maximum(_norm(w), 1e-6)[:, None]
     room = jax.vmap(lambda v, u: jnp.min(ray_box_distances(course, v, u[None])))(r.a[1:], w)
@@ -289,9 +241,9 @@ def plan_room(course):
     """The room along the route (planned once, as the rider walked the course): at
     ``ROOM_SAMPLES`` evenly spaced route points, the distance to the nearest box less the
     robot's radius. Returns (arc lengths, room), each (ROOM_SAMPLES,)."""
-    r = _route(course)
+    r = route.from_course(course)
     s = jnp.linspace(0.0, r.cum[-1], ROOM_SAMPLES)
-    pts = jax.vmap(lambda si: _point_at(r, si)[0])(s)
+    pts = jax.vmap(lambda si: route.point_at(r, si)[0])(s)
     # the boxes' cos and sin once, then the points a chunk at a time: in one pass over every
     # point XLA:CPU fuses the cos and sin into the distances and computes them again for each
     # point (128 times; 28 ms of a 1 s rollout at batch 512); a loop keeps them apart
@@ -311,10 +263,10 @@ def _room_limits(rs, s, profile):
     return jnp.where(ahead > -ROBOT_RADIUS, v, 10.0)
 
 
-def _reference(r: _Route, k: _Corners, s):
+def _reference(r: route.Route, k: _Corners, s):
     """The rider's reference point and unit tangent at polyline arc length ``s``: the
     polyline, with each corner's stretch [vertex - t, vertex + t] mapped onto its arc."""
-    p, tangent = _point_at(r, s)
+    p, tangent = route.point_at(r, s)
     delta = s - k.vertex_s
     inside = jnp.abs(delta) < k.half
     i = jnp.argmin(jnp.where(inside, jnp.abs(delta) - k.half, jnp.inf))
@@ -328,7 +280,7 @@ def _reference(r: _Route, k: _Corners, s):
     return jnp.where(on_arc, p_arc, p), jnp.where(on_arc, t_arc, tangent)
 
 
-def _corner_limits(r: _Route, k: _Corners, s, lead, profile):
+def _corner_limits(r: route.Route, k: _Corners, s, lead, profile):
     """Speed allowed now by each corner of the route (m/s), (S-1,).
 
     The rider wants to be at the corner's speed ``sqrt(lat_accel * rho)`` (its rounded
@@ -345,40 +297,20 @@ def _corner_limits(r: _Route, k: _Corners, s, lead, profile):
 def _box_ahead(course, pos, d):
     """Distance along unit ``d`` to the nearest box in the strip |lateral| <= w (7 m if none).
 
-    A slab test of the ray from ``pos`` against each box grown, in its own axes, by the
-    strip's half-width (the bounding box of box + strip cross-section); 0 when inside.
+    The scan's slab test (:func:`pure_jax.world.scan.slab_entry`) of the ray from ``pos``
+    against each box grown, in its own axes, by the strip's half-width (the bounding box of
+    box + strip cross-section); 0 when inside.
 
     Perception rate (a modelling choice): a rider perceives at tens of Hz, not at the
     node's 200 Hz; see :func:`act` (``fresh``) for what is held between looks.
     """
     w = PERCEPTION_HALF_WIDTH
-    c = jnp.asarray(course.box_center, jnp.float32)
-    h = jnp.asarray(course.box_half, jnp.float32)
-    yaw = jnp.asarray(course.box_yaw, jnp.float32)
-    mask = jnp.asarray(course.box_mask, bool)
-    cy, sy = jnp.cos(yaw), jnp.sin(yaw)
-    rel_x, rel_y = pos[0] - c[:, 0], pos[1] - c[:, 1]
-    # each box's two axes apart, as (B,) arrays: as (B, 2) stacks with a max and a min over
-    # their 2 axes (YNNPACK reductions) the loop ran 1.03x the time
-    o = (rel_x * cy + rel_y * sy, -rel_x * sy + rel_y * cy)
-    dl = (d[0] * cy + d[1] * sy, -d[0] * sy + d[1] * cy)
-    grow = (h[:, 0] + w * jnp.abs(dl[1]), h[:, 1] + w * jnp.abs(dl[0]))      # |n_local| = |(-dl_y, dl_x)|
-
-    def slab(o, dl, grow):   # one axis: where the ray enters and leaves the grown slab
-        small = jnp.abs(dl) < 1e-6
-        inv = 1.0 / jnp.where(small, 1e-6, dl)
-        t1 = (-grow - o) * inv
-        t2 = (grow - o) * inv
-        inside_slab = jnp.abs(o) <= grow
-        lo = jnp.where(small, jnp.where(inside_slab, -jnp.inf, jnp.inf), jnp.minimum(t1, t2))
-        hi = jnp.where(small, jnp.where(inside_slab, jnp.inf, -jnp.inf), jnp.maximum(t1, t2))
-        return lo, hi
-
-    (lo_x, hi_x), (lo_y, hi_y) = slab(o[0], dl[0], grow[0]), slab(o[1], dl[1], grow[1])
-    t_near = jnp.maximum(lo_x, lo_y)
-    t_far = jnp.minimum(hi_x, hi_y)
-    hit = mask & (t_near <= t_far) & (t_far >= 0.0)
-    dist = jnp.where(hit, jnp.maximum(t_near, 0.0), PERCEPTION_RANGE)
+    cb, sb, ox, oy = box_frames(course, pos)
+    # the ray's direction in each box's axes; the strip's cross-section (-dl_y, dl_x) grows the box
+    lx, ly = d[0] * cb + d[1] * sb, d[1] * cb - d[0] * sb
+    half = course.box_half
+    dist = slab_entry(d[0], d[1], cb, sb, ox, oy, half[:, 0] + w * jnp.abs(ly), half[:, 1] + w * jnp.abs(lx),
+                      course.box_mask, PERCEPTION_RANGE)
     return jnp.minimum(jnp.min(dist, initial=PERCEPTION_RANGE), PERCEPTION_RANGE)
 
 
@@ -394,9 +326,9 @@ def full_lean(profile: RiderProfile, ranges: TesRanges):
 
 def init_rider(profile: RiderProfile, course) -> RiderState:
     """At rest at the course start, progress = the start's projection onto the route."""
-    r = _route(course)
+    r = route.from_course(course)
     start = jnp.asarray(course.start, jnp.float32)[:2]
-    s0 = _project(r, start, jnp.float32(0.0), r.cum[-1] + 1e3)
+    s0 = route.project(r, start, jnp.float32(0.0), r.cum[-1] + 1e3)
     z2 = jnp.zeros(2, jnp.float32)
     room_s, room = plan_room(course)
     cut = plan_corner_cuts(course)
@@ -442,7 +374,7 @@ def plan(profile: RiderProfile, rs: RiderState, obs, course, max_speed=DEFAULT_M
 
     # 1-2. progress and steering: follow the rounded route's tangent, correcting sideways
     r, corners = rs.route, rs.corners
-    s = jnp.maximum(_project(r, pos, rs.progress, PROGRESS_WINDOW), rs.progress)
+    s = jnp.maximum(route.project(r, pos, rs.progress, rs.progress + PROGRESS_WINDOW), rs.progress)
     lookahead = CARROT_MIN + profile.preview * speed
     # anticipation: the rider steers from where the robot will be once the correction
     # takes effect (pos + vel * t_ant, at progress s + speed * t_ant), a lead that damps

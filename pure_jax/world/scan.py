@@ -59,14 +59,15 @@ def ray_box_distances(course, origin, dirs):
     """(N, B) distance along each unit direction ``dirs`` (N, 2) from ``origin`` (2,) to each
     box, ``inf`` on a miss or a masked box, 0 when the origin is inside the box. (All pairs at
     once: for inspection and tests; :func:`scan` streams over the boxes instead.)"""
-    cb, sb, ox, oy = _box_frames(course, origin)
-    t = _slab(dirs[:, 0:1], dirs[:, 1:2], cb, sb, ox, oy, course.box_half[:, 0], course.box_half[:, 1],
+    cb, sb, ox, oy = box_frames(course, origin)
+    t = slab_entry(dirs[:, 0:1], dirs[:, 1:2], cb, sb, ox, oy, course.box_half[:, 0], course.box_half[:, 1],
               course.box_mask)
     return jnp.where(t < jnp.inf, t, jnp.inf)
 
 
-def _box_frames(course, origin):
-    """cos, sin of each box's yaw and the ray origin in each box's frame (B,) each."""
+def box_frames(course, origin):
+    """cos, sin of each box's yaw and the ray origin in each box's frame (B,) each: the
+    arguments :func:`slab_entry` takes with the rays and the boxes' half sizes."""
     return _frames(course.box_center, course.box_yaw, origin)
 
 
@@ -79,8 +80,9 @@ def _frames_trig(center, cb, sb, origin):
     return cb, sb, cb * rel[:, 0] + sb * rel[:, 1], -sb * rel[:, 0] + cb * rel[:, 1]
 
 
-def _slab(dx, dy, cb, sb, ox, oy, hx, hy, mask, miss=jnp.inf):
-    """Entry distance of rays (dx, dy) into boxes (origin ox, oy in the box frame), ``miss`` on a miss.
+def slab_entry(dx, dy, cb, sb, ox, oy, hx, hy, mask, miss=jnp.inf):
+    """Entry distance of rays (dx, dy) into boxes (origin ox, oy in the box frame, half sizes
+    hx, hy; :func:`box_frames`), 0 from inside a box, ``miss`` on a miss or a masked box.
 
     The slab method with one division: with s the sign and a the size of the direction in the
     box frame, the x slab is entered at nx / ax and left at fx / ax (nx = -hx - s ox,
@@ -118,7 +120,7 @@ def _chunk_passes(dx, dy, cb, sb, ox, oy, hx, hy, mask):
 
     def body(i, acc):
         for j in range(_CHUNK):
-            acc = jnp.minimum(acc, _slab(dx, dy, cb[i, j], sb[i, j], ox[i, j], oy[i, j], hx[i, j], hy[i, j],
+            acc = jnp.minimum(acc, slab_entry(dx, dy, cb[i, j], sb[i, j], ox[i, j], oy[i, j], hx[i, j], hy[i, j],
                                          mask[i, j], MAX_RANGE))
         return acc
 
@@ -272,12 +274,7 @@ def scan_ordered(center, half, cos_yaw, sin_yaw, mask, pose, angles, more):
     nc, body = _chunk_passes(dx, dy, cb, sb, ox, oy, half[:, 0], half[:, 1], sg(mask))
     done = lambda i: jnp.minimum(i * _CHUNK, nb)
     go = lambda c: (c[0] < nc) & more(c[1], done(c[0]))
-    # the first chunk outside the loop (its test is the loop's first): the scan of no box
-    # (MAX_RANGE everywhere) is then a constant XLA folds into that chunk's pass, where as the
-    # loop's start it was written out, (batch, N) a period (1 % of the closed loop)
-    none = (jnp.int32(0), jnp.full(dx.shape, MAX_RANGE, jnp.float32))
-    first = go(none)
-    start = (jnp.where(first, 1, 0).astype(jnp.int32), jnp.where(first, body(0, none[1]), none[1]))
+    start = (jnp.int32(0), jnp.full(dx.shape, MAX_RANGE, jnp.float32))
     i, ranges = jax.lax.while_loop(go, lambda c: (c[0] + 1, body(c[0], c[1])), start)
     return ranges, done(i)
 
