@@ -1,4 +1,4 @@
-"""Short sums whose results inside the vmapped closed loop do not depend on the batch.
+"""Short sums and minima whose results inside the vmapped closed loop do not depend on the batch.
 
 XLA:CPU hands a lone ``reduce`` of at least 4096 elements (operand or result) to YNNPACK,
 which adds in an order that depends on the batch size: under ``vmap`` a trial's sums over 2
@@ -9,9 +9,10 @@ several sums over the same axis in one (:func:`sums`, :func:`sum`), stays XLA's 
 which adds in an order fixed by the shape. (Speed is not the reason: with ``jnp.sum`` in sim,
 collisions, api and lqr the loop at batch 512 ran 0.995x the time, best of 10, ``bench.ab``.)
 
-Sums over a few dozen entries (the exact strip sums' far beams, the rider's soft minimum) are
-laid out in rows of 8 lanes (:func:`lanes`) and added over the rows, then across the lanes
-pairwise (:func:`lane_sums`): one order of adds, fixed by the shape, whatever the batch.
+The least entry and its index (:func:`lanes_first`, the contact boxes' selection) likewise: a
+reduction along a few dozen boxes runs one element at a time, so the boxes are laid out in
+rows of 8 lanes (:func:`lanes`), reduced over the rows (one vector loop) and then across the
+lanes.
 """
 from __future__ import annotations
 
@@ -54,6 +55,28 @@ def sum(x, axis: int = -1):  # noqa: A001 (mirrors jnp.sum)
     return sums(x, axis=axis)[0]
 
 
+def _first(a, b):
+    """Of two (value, index) pairs, the one first in the order of value, then index (NaN last)."""
+    (va, ia), (vb, ib) = a, b
+    take_a = (va < vb) | ((va == vb) & (ia < ib)) | jnp.isnan(vb)
+    return jnp.where(take_a, va, vb), jnp.where(take_a, ia, ib)
+
+
+def min_first(x, idx, axis: int = -1):
+    """The least of ``x`` along ``axis`` and the ``idx`` (int32, same shape) beside it, ties to
+    the lower ``idx``: one variadic reduce, XLA's own loop (a lone ``jnp.min`` of 4096 elements
+    or more goes to YNNPACK, about 20 us a call at batch 512). NaNs are never the least. No
+    derivative (JAX has none for a generic reduce): callers stop the gradient of ``x``.
+
+    Use both results: in the smooth objective's program (``pure_jax.bench.run.gradient_programs``),
+    with the last round's value unused, StableHLO's canonicaliser crashed while compiling (a
+    segmentation fault in ``ReduceOpUnusedResultCanon``, jaxlib 0.10; small programs compile).
+    :func:`lanes_first` ends with elementwise steps instead, whose unused results are plain
+    dead code."""
+    init = (jnp.array(jnp.inf, x.dtype), jnp.array(jnp.iinfo(jnp.int32).max, jnp.int32))
+    return jax.lax.reduce((x, idx.astype(jnp.int32)), init, _first, (axis % x.ndim,))
+
+
 #: Lanes of :func:`lanes` (an AVX2 vector of float32).
 LANES = 8
 
@@ -67,6 +90,16 @@ def lanes(x, fill):
     pad = (-n) % LANES
     x = jnp.concatenate([x, jnp.full((pad,), fill, x.dtype)]).reshape(-1, LANES)
     return x, jnp.arange(n + pad, dtype=jnp.int32).reshape(-1, LANES)
+
+
+def lanes_first(rows, flat):
+    """The least entry of :func:`lanes`' ``rows`` and its flat index (the lower on ties, NaN
+    never): the rows reduced first (:func:`min_first`, across the lanes at once), then the
+    lanes pairwise, elementwise."""
+    v, i = min_first(rows, flat, 0)
+    while v.shape[-1] > 1:
+        v, i = _first((v[0::2], i[0::2]), (v[1::2], i[1::2]))
+    return v[0], i[0]
 
 
 def lane_sums(*xs):

@@ -101,7 +101,8 @@ class LoopForm(NamedTuple):
 
     * ``"exact"``: a temperature of 0 (or less) known when tracing. The exact controller alone,
       with the exact loop's own forms: the scan of what matters (:func:`_scan_what_matters`),
-      and the reduced model's derivative as per-rider scalars (the loop ran 0.88x the time).
+      the reduced model's derivative as per-rider scalars (the loop ran 0.88x the time), the
+      contact selection over lanes (:func:`_smallest`, 0.89x).
     * ``"smooth"``: the smooth controller alone: a positive temperature known when tracing, or a
       traced one with ``SimConfig.smooth_only`` (it must then be > 0).
     * ``"select"``: a traced temperature: both forms, selected by ``T > 0`` (papf.tick_prepared).
@@ -434,23 +435,48 @@ def _scan_what_matters(cfg: SimConfig, params, boxes, near, n_strip, pose, angle
     return world_scan.scan_ordered(*boxes, pose, angles, more)
 
 
-def _contact_boxes(cfg: SimConfig, g: _Geo, course, pos, speed):
+def _contact_boxes(cfg: SimConfig, g: _Geo, course, pos, speed, lanes: bool = False):
     """The ``cfg.contact_boxes`` boxes nearest the robot (signed distance): every box the disc
     can touch during the period when the next nearest lies beyond ROBOT_RADIUS plus the
     period's reach (then the contacts, collision classes and penalty are the full course's).
-    Returns (indices (k,), exact ())."""
+    Returns (indices (k,), exact ()). ``lanes``: by :func:`_smallest`'s rounds over lanes (the
+    exact loop's form), else by :func:`_smallest_argmin` (the same choice)."""
     k = cfg.contact_boxes
     sd, _ = collisions.box_distance_trig(course.box_center, course.box_half, g.box_c, g.box_s, course.box_mask, pos)
-    nearest, idx = _smallest(sd, k + 1)
+    nearest, idx = (_smallest if lanes else _smallest_argmin)(sd, k + 1)
     reach = cfg.scan_every * cfg.dt * (speed + SPEED_MARGIN) + CULL_MARGIN
     return idx[:k], nearest[k] > collisions.ROBOT_RADIUS + reach
 
 
 def _smallest(x, k: int):
     """The ``k`` smallest of ``x`` (1-D) and their indices, smallest first, ties by lower index:
-    ``top_k(-x, k)``'s choice by k rounds of ``argmin``, each masking the entry it took (inside
-    the compiled loop XLA:CPU turns top_k into a full sort of every row, about 2 ms a period at
-    batch 512 for 9 of 72 boxes)."""
+    ``top_k(-x, k)``'s choice (inside the compiled loop XLA:CPU turns top_k into a full sort
+    of every row, about 2 ms a period at batch 512 for 9 of 72 boxes).
+
+    By k rounds, each the least entry after the one taken last (in the order of value, then
+    index), over :func:`reductions.lanes`' rows first: each round is one vector loop across
+    the lanes and a short one over them, with nothing written back between rounds. (k rounds
+    of ``argmin``, each masking the entry it took, ran the loop 1.03x slower: XLA:CPU reduces
+    along the 72 boxes one element at a time.)"""
+    n = x.shape[0]
+    # +inf entries (masked boxes) rank after every finite one, by index; the padding after them
+    sx = jax.lax.stop_gradient(x)    # (no derivative through the choice; x[idx] has one)
+    key, flat = reductions.lanes(jnp.where(sx == jnp.inf, jnp.finfo(x.dtype).max, sx), jnp.inf)
+    big = jnp.iinfo(jnp.int32).max
+    last_v, last_i = jnp.array(-jnp.inf, x.dtype), jnp.int32(-1)
+    idx = []
+    for _ in range(k):
+        after = (key > last_v) | ((key == last_v) & (flat > last_i))
+        last_v, last_i = reductions.lanes_first(jnp.where(after, key, jnp.inf), jnp.where(after, flat, big))
+        idx.append(jnp.minimum(last_i, n - 1))   # (k <= n: never the padding)
+    idx = jnp.stack(idx)
+    return x[idx], idx
+
+
+def _smallest_argmin(x, k: int):
+    """:func:`_smallest`'s choice by k rounds of ``argmin``, each masking the entry it took: the
+    smooth loops' form (with :func:`_smallest` their objective and its forward gradient ran
+    1.05x to 1.09x slower, ``python -m pure_jax.bench.ab``)."""
     iota = jnp.arange(x.shape[0])
     # +inf entries (masked boxes) rank below the taken ones (+inf), so none is taken twice
     key = jnp.where(x == jnp.inf, jnp.finfo(x.dtype).max, x)
@@ -623,7 +649,7 @@ def _scan_period(tr: _Trial, s: LoopState) -> LoopState:
     features = papf.prepare_scan(params, ranges, angles, tr.temperature, split)
     s = s._replace(ranges=ranges.astype(s.ranges.dtype), key=key)
     if contacts_culled:
-        cidx, contacts_exact = _contact_boxes(cfg, g, course, pose.pos, speed)
+        cidx, contacts_exact = _contact_boxes(cfg, g, course, pose.pos, speed, lanes=form.exact)
         exact = exact & contacts_exact
         boxes = _Boxes(course.box_center[cidx], course.box_half[cidx], g.box_c[cidx], g.box_s[cidx],
                        course.box_mask[cidx])

@@ -133,7 +133,7 @@ def test_cull_misses_are_counted_and_reported(capsys):
 
 @pytest.mark.slow
 def test_contact_selection_is_top_k_choice():
-    """sim._smallest (the contact boxes' selection) picks what
+    """sim._smallest and sim._smallest_argmin (the contact boxes' selection) pick what
     ``lax.top_k(-x, k)`` picks: the same values and indices, smallest first, ties by the lower
     index, masked (inf) boxes last and none twice; worked on rows with ties, infs and fewer
     finite entries than k."""
@@ -142,9 +142,10 @@ def test_contact_selection_is_top_k_choice():
     x[rng.uniform(size=x.shape) < 0.3] = np.inf
     x[0, 5:] = np.inf   # only 5 finite boxes
     neg, ref_idx = jax.vmap(lambda r: jax.lax.top_k(-r, 9))(jnp.asarray(x))
-    vals, idx = jax.jit(jax.vmap(lambda r: sim._smallest(r, 9)))(jnp.asarray(x))
-    np.testing.assert_array_equal(np.asarray(vals), -np.asarray(neg))
-    np.testing.assert_array_equal(np.asarray(idx), np.asarray(ref_idx))
+    for smallest in (sim._smallest, sim._smallest_argmin):   # the exact loop's form, the smooth loops'
+        vals, idx = jax.jit(jax.vmap(lambda r: smallest(r, 9)))(jnp.asarray(x))
+        np.testing.assert_array_equal(np.asarray(vals), -np.asarray(neg))
+        np.testing.assert_array_equal(np.asarray(idx), np.asarray(ref_idx))
     # by hand on one row: values 0.25 at 3 and 1, -0.5 at 7
     row = np.full(72, np.inf, np.float32)
     row[[3, 1, 7]] = [0.25, 0.25, -0.5]

@@ -62,6 +62,29 @@ def test_gradient_programs_sum_their_beams_without_a_tree_rewrite():
     np.testing.assert_allclose(jax.jit(f, compiler_options=opts)(x), f(x), rtol=1e-6)
 
 
+def test_lanes_first_is_the_first_least_entry_worked_by_hand():
+    """reductions.lanes_first (the contact boxes' selection rounds): the least value and the
+    lowest index holding it, NaN never, across rows that do not fill the last 8 lanes."""
+    x = np.array([3.0, 1.0, 2.0, 1.0, np.nan, 5.0, 1.0, 4.0, 0.5, 7.0, 0.5], np.float32)   # 11: 2 rows
+    rows, flat = reductions.lanes(jnp.asarray(x), jnp.inf)
+    assert rows.shape == (2, 8) and np.all(np.isinf(np.asarray(rows)[1, 3:]))
+    v, i = reductions.lanes_first(rows, flat)
+    assert float(v) == 0.5 and int(i) == 8                      # 0.5 at 8 and 10: the first
+    x[8] = x[10] = 9.0
+    v, i = reductions.lanes_first(*reductions.lanes(jnp.asarray(x), jnp.inf))
+    assert float(v) == 1.0 and int(i) == 1                      # 1.0 at 1, 3 and 6, in two lanes
+    x[:] = np.nan
+    x[9] = -2.0                                                 # NaNs everywhere else
+    v, i = jax.jit(lambda r: reductions.lanes_first(*reductions.lanes(r, jnp.inf)))(jnp.asarray(x))
+    assert float(v) == -2.0 and int(i) == 9
+    # batched as the loop runs it, against numpy's first argmin
+    rng = np.random.default_rng(0)
+    b = rng.integers(0, 5, (32, 72)).astype(np.float32)
+    got = jax.vmap(lambda r: reductions.lanes_first(*reductions.lanes(r, jnp.inf)))(jnp.asarray(b))
+    np.testing.assert_array_equal(np.asarray(got[1]), np.argmin(b, axis=1))
+    np.testing.assert_array_equal(np.asarray(got[0]), np.min(b, axis=1))
+
+
 def test_lane_sums_add_the_rows_then_the_lanes_pairwise():
     """reductions.lane_sums (the exact strip sums' far beams): rows first, then lanes in pairs.
     Worked by hand where the order shows in float32: 2^24 + 1 rounds back to 2^24."""
