@@ -280,6 +280,7 @@ def test_levenberg_marquardt_recovers_a_linear_truth_and_its_covariance():
 
 
 @pytest.mark.slow
+@pytest.mark.not_yet
 @pytest.mark.xfail(strict=True, reason="not yet: with one population the fit's covariance leaves out the "
                    "simulation's own noise, so --quick reports preferred_speed as identified (SD 0.043) and "
                    "lands 0.15 m/s (3.4 SD) from the truth")

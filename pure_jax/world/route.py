@@ -43,7 +43,12 @@ def from_course(course) -> Route:
     valid = (idx < n - 1) & (length > MIN_SEGMENT)
     length = jnp.where(valid, length, 0.0)
     d = jnp.where(valid[:, None], vec / jnp.maximum(length, MIN_SEGMENT)[:, None], 0.0)
-    cum = jnp.concatenate([jnp.zeros(1, jnp.float32), jnp.cumsum(length)])
+    # the arc lengths added one segment after another: a fixed order of adds whatever the batch
+    # (under vmap jnp.cumsum is a reduce-window whose rounding changed with the batch size)
+    cum = [jnp.zeros((), jnp.float32)]
+    for i in range(length.shape[0]):
+        cum.append(cum[-1] + length[i])
+    cum = jnp.stack(cum)
     last = jnp.max(jnp.where(valid, idx, 0))
     return Route(a, d, cum, valid, last)
 
