@@ -47,7 +47,7 @@ from pure_jax.dynamics import Command
 from pure_jax.params import ControllerParams
 from pure_jax.rider import behaviour, mapping
 from pure_jax.rider import profile as rider_profile
-from pure_jax.world import collisions, scan as world_scan
+from pure_jax.world import collisions, route, scan as world_scan
 
 #: Largest yaw rate the low-level yaw loop is asked for at full spin command (rad/s).
 MAX_YAW_RATE = 1.2
@@ -102,7 +102,7 @@ class LoopForm(NamedTuple):
     * ``"exact"``: a temperature of 0 (or less) known when tracing. The exact controller alone,
       with the exact loop's own forms: the scan of what matters (:func:`_scan_what_matters`),
       the reduced model's derivative as per-rider scalars (the loop ran 0.88x the time), the
-      contact selection over lanes (:func:`_smallest`).
+      contact selection over lanes (:func:`_smallest`, 0.89x).
     * ``"smooth"``: the smooth controller alone: a positive temperature known when tracing, or a
       traced one with ``SimConfig.smooth_only`` (it must then be > 0).
     * ``"select"``: a traced temperature: both forms, selected by ``T > 0`` (papf.tick_prepared).
@@ -204,15 +204,14 @@ class TrialResult(NamedTuple):
 
 
 def route_length(course) -> jax.Array:
-    seg = jnp.diff(course.route, axis=0)
-    valid = jnp.arange(seg.shape[0]) < course.route_len - 1
-    return reductions.sum(jnp.sqrt(reductions.sum(seg * seg, axis=-1) + 1e-12) * valid)
+    """The route's length (m): :func:`pure_jax.world.route.length`."""
+    return route.length(route.from_course(course))
 
 
 def route_progress(course, pos) -> jax.Array:
-    """Arc length of the projection of ``pos`` onto the route polyline (nearest segment): the
-    loop's :func:`_route_progress` of the course's :func:`_geometry`."""
-    return _route_progress(_geometry(course), pos)
+    """Arc length of the route point nearest ``pos`` (the loop's progress metric):
+    :func:`pure_jax.world.route.progress`."""
+    return route.progress(route.from_course(course), pos)
 
 
 def _float():
@@ -315,35 +314,15 @@ class _Geo(NamedTuple):
     box_c: Any      # (B,) cos box_yaw
     box_s: Any      # (B,) sin box_yaw
     box_rho: Any    # (B,) half diagonal of each box (radius of its bounding circle)
-    route_a: Any    # (R-1, 2) segment starts
-    route_ab: Any   # (R-1, 2) segment vectors
-    seg_len2: Any   # (R-1,)
-    seg_len: Any    # (R-1,)
-    cum: Any        # (R-1,) arc length at each segment start
-    valid: Any      # (R-1,) bool
+    route: route.Route
     route_len: Any  # () m, at least 1 mm
 
 
 def _geometry(course) -> _Geo:
-    a, b = course.route[:-1], course.route[1:]
-    ab = b - a
-    seg_len2 = reductions.sum(ab * ab, axis=-1) + 1e-9
-    valid = jnp.arange(ab.shape[0]) < course.route_len - 1
-    seg_len = jnp.sqrt(seg_len2)
-    cum = jnp.concatenate([jnp.zeros(1), jnp.cumsum(seg_len * valid)])[:-1]
     half = course.box_half
-    return _Geo(jnp.cos(course.box_yaw), jnp.sin(course.box_yaw), jnp.sqrt(reductions.sum(half * half, -1)), a, ab,
-                seg_len2, seg_len, cum, valid, jnp.maximum(route_length(course), 1e-3))
-
-
-def _route_progress(g: _Geo, pos):
-    """:func:`route_progress` from the route geometry a rollout computes once (:func:`_geometry`)."""
-    u = jnp.clip(reductions.sum((pos - g.route_a) * g.route_ab) / g.seg_len2, 0.0, 1.0)
-    closest = g.route_a + u[:, None] * g.route_ab
-    d2 = reductions.sum((pos - closest) ** 2)
-    d2 = jnp.where(g.valid, d2, jnp.inf)
-    i = jnp.argmin(d2)
-    return g.cum[i] + u[i] * g.seg_len[i]
+    r = route.from_course(course)
+    return _Geo(jnp.cos(course.box_yaw), jnp.sin(course.box_yaw), jnp.sqrt(reductions.sum(half * half, -1)), r,
+                jnp.maximum(route.length(r), 1e-3))
 
 
 def _scan_boxes(cfg: SimConfig, params, g: _Geo, course, pose, speed):
@@ -615,7 +594,7 @@ def _control_tick(inp: _TickInputs, carry, draw):
         peak_speed=jnp.maximum(a.peak_speed, speed),
         lag=a.lag + dt * (1.0 - s.progress / route_len),
     )
-    progress = jnp.maximum(s.progress, _route_progress(g, new_obs.pos))
+    progress = jnp.maximum(s.progress, route.progress(g.route, new_obs.pos))
     new = LoopState(phys, force, ctrl, rider_state, coll, s.ranges, out.vel_cmd, sign, t, finished, finish_time,
                     done, progress, acc, s.key, s.cull_misses, s.boxes_scanned)
     # Each part keeps the dtype it started with (modules may fix float32 for their state).
