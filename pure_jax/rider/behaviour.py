@@ -311,7 +311,7 @@ def _box_ahead(course, pos, d):
     half = course.box_half
     dist = slab_entry(d[0], d[1], cb, sb, ox, oy, half[:, 0] + w * jnp.abs(ly), half[:, 1] + w * jnp.abs(lx),
                       course.box_mask, PERCEPTION_RANGE)
-    return jnp.minimum(jnp.min(dist, initial=PERCEPTION_RANGE), PERCEPTION_RANGE)
+    return jnp.min(dist, initial=PERCEPTION_RANGE)   # a hit beyond the range counts as none
 
 
 # ---------------------------------------------------------------- the rider
@@ -328,7 +328,7 @@ def init_rider(profile: RiderProfile, course) -> RiderState:
     """At rest at the course start, progress = the start's projection onto the route."""
     r = route.from_course(course)
     start = jnp.asarray(course.start, jnp.float32)[:2]
-    s0 = route.project(r, start, jnp.float32(0.0), r.cum[-1] + 1e3)
+    s0 = route.project(r, start, jnp.float32(0.0), route.length(r) + 1e3)
     z2 = jnp.zeros(2, jnp.float32)
     room_s, room = plan_room(course)
     cut = plan_corner_cuts(course)

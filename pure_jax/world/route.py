@@ -1,8 +1,8 @@
 """The route polyline's geometry, shared by the loop's progress metric and the rider.
 
 A course's route is a polyline of ``route_len`` valid points (padded to a fixed length so that
-courses stack). (:func:`from_course`) computes its segments once per rollout; :func:`point_at` gives
-the point at an arc length, :func:`project` the arc length of the route point nearest a
+courses stack). :func:`from_course` computes its segments once per rollout; :func:`point_at`
+gives the point at an arc length, :func:`project` the arc length of the route point nearest a
 position within a window of arc length (the rider's progress), and :func:`progress` the arc
 length of the nearest point of the whole route (the loop's progress metric, Tc's finish and
 the unfinished fraction).
