@@ -366,10 +366,23 @@ class Problem:
     def smooth_value(self, z, step: int, temperature: float) -> float:
         """The smooth objective of :meth:`smooth_value_and_grad` alone (no gradient), split
         over devices and processes the same way."""
-        table = self._smooth_table(step, temperature)
-        run = lambda zz, t, *a: _smooth_value(self.smooth_cfg, self.space, _freeze(self.base), self.w, zz, *a, t)
-        total, valid = self._trial_parts(run, (jnp.asarray(z), jnp.float32(temperature)), step, table, (0, 0))
+        total, valid = self.smooth_trials(z, step, temperature)
         return float(total.sum()) / max(float(valid.sum()), 1.0)
+
+    def smooth_trials(self, z, step: int, temperature: float, grad: bool = False):
+        """Every trial's part of the smooth objective: (weighted smooth sum (n,), valid (n,)),
+        and with ``grad`` its forward-mode gradient row in z (n, d) too, in the order of
+        :meth:`step_table`: the objective is ``total.sum() / max(valid.sum(), 1)``, its
+        gradient ``jac.sum(0)`` over the same. For a spread of the gradient over trials
+        (``pure_jax.bench.gradient_check``)."""
+        table = self._smooth_table(step, temperature)
+        shared = (jnp.asarray(z), jnp.float32(temperature))
+        if grad:
+            run = lambda zz, t, *a: _smooth_vg(self.smooth_cfg, self.space, _freeze(self.base), self.w, zz, *a, t)
+            total, valid, jac, _, _ = self._trial_parts(run, shared, step, table, (0, 0, (0, len(self.names)), 0, 0))
+            return total, valid, jac
+        run = lambda zz, t, *a: _smooth_value(self.smooth_cfg, self.space, _freeze(self.base), self.w, zz, *a, t)
+        return self._trial_parts(run, shared, step, table, (0, 0))
 
     def _smooth_table(self, step: int, temperature: float) -> trials.TrialTable:
         """This process's share of the step's trials, for the smooth objective (temperature > 0)."""

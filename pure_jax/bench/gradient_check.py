@@ -15,6 +15,13 @@ lo)`` (the gradient in z, the tuner's coordinates, divided by ``du/dz``). An ent
 *steady* when its two differences agree within 10 % (relative to the larger), and *agrees*
 when the gradient is within 10 % of the smaller step's difference (or 1e-3 absolute) with
 the same sign.
+
+Both are means over the batch's trials, so each entry also shows (forward mode) the paired
+difference of the two over the trials, gradient less the smaller step's difference trial by
+trial, with its 95 % interval (cluster bootstrap over riders): an interval off 0 (``*``) is a
+disagreement that the trials' spread does not explain, one about 0 a gradient that is right on
+average and noisy. ``tails``: trials whose gradient is more than ``TAIL`` times a typical
+trial's difference away from its own (the gradient of a rollout blowing up).
 """
 from __future__ import annotations
 
@@ -35,6 +42,9 @@ POINTS = {
 STEADY_REL = 0.10
 AGREE_REL = 0.10
 AGREE_ABS = 1e-3
+#: A trial's gradient more than this many times the median |difference| of a trial away from its
+#: own difference counts as a tail trial (:func:`check_point`).
+TAIL = 10.0
 
 
 def make_problem(seconds: float = 50.0, riders: int | None = None, seed: int = 0, group: str = "all"):
@@ -61,24 +71,33 @@ def _u_to_z(u):
     return np.log(u / (1 - u))
 
 
-def check_point(problem, values: dict, temperature: float, steps=(0.02, 0.004), step: int = 0, mode: str = "fwd",
-                value_from: str = "value"):
+def check_point(problem, values: dict, temperature: float, steps=(0.02, 0.004), step: int = 0, mode: str = "fwd"):
     """Rows (one per tuned parameter) of the gradient against central differences at ``values``.
-    ``value_from``: "value", the differences of ``Problem.smooth_value``; "grad", of the
-    objective that ``Problem.smooth_value_and_grad`` returns with its gradient (the same
-    figure: a test compiles one program instead of two)."""
+
+    In forward mode every trial's gradient row and every trial's differences are kept, so each
+    row also holds, over the trials (95 %, cluster bootstrap over riders, ``optimise.stats``):
+    the gradient's mean with its interval, the smaller step's difference likewise, and their
+    paired difference (gradient less difference, trial by trial): an interval that excludes 0
+    is a disagreement the trials' spread does not explain. ``tail_trials`` counts the trials
+    whose gradient lies more than ``TAIL`` times the median |difference| of a trial away from
+    their own difference (gradients that blow up in a few rollouts)."""
     import jax.numpy as jnp
+    from optimise import stats
     from pure_jax import params as P
     names = problem.names
     lo = np.array([P.LIVE_PARAMS[n].lo for n in names])
     hi = np.array([P.LIVE_PARAMS[n].hi for n in names])
     u0 = np.array([(values[n] - P.LIVE_PARAMS[n].lo) / (P.LIVE_PARAMS[n].hi - P.LIVE_PARAMS[n].lo) for n in names])
     z0 = _u_to_z(u0)
+    riders = np.asarray(problem.step_table(step).rider)
     t0 = time.perf_counter()
     if mode == "fwd":
-        value, gz, _, _ = problem.smooth_value_and_grad(jnp.asarray(z0, jnp.float32), step, temperature)
+        total, valid, jac = problem.smooth_trials(jnp.asarray(z0, jnp.float32), step, temperature, grad=True)
+        den = max(float(valid.sum()), 1.0)
+        value, gz = float(total.sum()) / den, jac.sum(0) / den
     else:
         value, gz = reverse_value_and_grad(problem, z0, step, temperature)
+        jac = None
     t_grad = time.perf_counter() - t0
     gz = np.asarray(gz, np.float64)
     # the gradient in u: dJ/du = dJ/dz / (du/dz), du/dz = u (1 - u) at the float32 z the tuner uses
@@ -87,7 +106,7 @@ def check_point(problem, values: dict, temperature: float, steps=(0.02, 0.004), 
     gu = gz / (uf * (1.0 - uf))
     rows = []
     for i, n in enumerate(names):
-        cds = []
+        cds, per_trial = [], []
         for h in steps:
             up, dn = u0.copy(), u0.copy()
             up[i] += h
@@ -96,20 +115,27 @@ def check_point(problem, values: dict, temperature: float, steps=(0.02, 0.004), 
             # the actual u the float32 z stand for (the step the objective saw)
             uu = 1.0 / (1.0 + np.exp(-np.float64(np.float32(zu[i]))))
             ud = 1.0 / (1.0 + np.exp(-np.float64(np.float32(zd[i]))))
-            if value_from == "grad":
-                ju = problem.smooth_value_and_grad(jnp.asarray(zu, jnp.float32), step, temperature)[0]
-                jd = problem.smooth_value_and_grad(jnp.asarray(zd, jnp.float32), step, temperature)[0]
-            else:
-                ju = problem.smooth_value(jnp.asarray(zu, jnp.float32), step, temperature)
-                jd = problem.smooth_value(jnp.asarray(zd, jnp.float32), step, temperature)
-            cds.append((ju - jd) / (uu - ud))
+            tu, vu = problem.smooth_trials(jnp.asarray(zu, jnp.float32), step, temperature)
+            td, vd = problem.smooth_trials(jnp.asarray(zd, jnp.float32), step, temperature)
+            cds.append((tu.sum() / max(vu.sum(), 1.0) - td.sum() / max(vd.sum(), 1.0)) / (uu - ud))
+            per_trial.append(((tu - td) / (uu - ud), (vu > 0) & (vd > 0)))
         big, small = cds[0], cds[-1]
         steady = abs(big - small) <= STEADY_REL * max(abs(big), abs(small))
         g = float(gu[i])
         agrees = (abs(g - small) <= AGREE_REL * abs(small) and np.sign(g) == np.sign(small)) or abs(g - small) <= AGREE_ABS
-        rows.append({"param": n, "value": float(values[n]), "grad": g, "cd": [float(c) for c in cds],
-                     "steady": bool(steady), "agrees": bool(agrees), "objective": float(value),
-                     "grad_seconds": t_grad, "range": float(hi[i] - lo[i])})
+        row = {"param": n, "value": float(values[n]), "grad": g, "cd": [float(c) for c in cds],
+               "steady": bool(steady), "agrees": bool(agrees), "objective": float(value),
+               "grad_seconds": t_grad, "range": float(hi[i] - lo[i])}
+        if jac is not None:
+            g_trial = jac[:, i] / (uf[i] * (1.0 - uf[i]))
+            cd_trial, ok = per_trial[-1]
+            ok = ok & (valid > 0)
+            spread = lambda x: stats.mean(x, riders, ok)
+            tail = TAIL * max(float(np.median(np.abs(cd_trial[ok]))), 1e-12)
+            row.update(grad_mean=spread(g_trial).to_json(), cd_mean=spread(cd_trial).to_json(),
+                       grad_less_cd=stats.paired_difference(cd_trial, g_trial, riders, ok)[0].to_json(),
+                       tail_trials=int(np.sum(ok & (np.abs(g_trial - cd_trial) > tail))), trials=int(ok.sum()))
+        rows.append(row)
     return rows
 
 
@@ -121,26 +147,41 @@ def reverse_value_and_grad(problem, z0, step: int, temperature: float):
     return float(value), np.asarray(g)
 
 
+def _beyond_spread(r) -> bool:
+    """The paired interval of gradient less difference excludes 0."""
+    d = r.get("grad_less_cd")
+    return d is not None and d["low"] is not None and (d["low"] > 0 or d["high"] < 0)
+
+
 def summarise(rows) -> dict:
     n = len(rows)
     steady = [r for r in rows if r["steady"]]
     ok = [r for r in steady if r["agrees"]]
     return {"entries": n, "steady": len(steady), "steady_fraction": len(steady) / max(n, 1),
             "steady_agree": len(ok), "steady_agree_fraction": len(ok) / max(len(steady), 1),
-            "all_agree": sum(r["agrees"] for r in rows)}
+            "all_agree": sum(r["agrees"] for r in rows),
+            "beyond_spread": sum(_beyond_spread(r) for r in rows),
+            "with_tail_trials": sum(r.get("tail_trials", 0) > 0 for r in rows)}
 
 
 def print_table(rows, steps, file=sys.stdout):
     h = " ".join(f"{'CD ' + format(s, 'g'):>10}" for s in steps)
-    print(f"{'point':>8} {'T':>6} {'param':>8} {'grad':>10} {h} {'steady':>6} {'agrees':>6}", file=file)
+    print(f"{'point':>8} {'T':>6} {'param':>8} {'grad':>10} {h} {'steady':>6} {'agrees':>6}  "
+          f"{'grad - CD ' + format(steps[-1], 'g') + ' over trials [95 %]':>36} {'tails':>5}", file=file)
     for r in rows:
         cds = " ".join(f"{c:10.4f}" for c in r["cd"])
+        d = r.get("grad_less_cd")
+        paired = (f"{d['mean']:+9.4f} [{d['low']:+9.4f}, {d['high']:+9.4f}]{'*' if _beyond_spread(r) else ' '}"
+                  if d else f"{'':>33}")
+        tails = f"{r['tail_trials']:>5}" if "tail_trials" in r else f"{'':>5}"
         print(f"{r['point']:>8} {r['temperature']:6g} {r['param']:>8} {r['grad']:10.4f} {cds} "
-              f"{'yes' if r['steady'] else 'no':>6} {'yes' if r['agrees'] else 'no':>6}", file=file)
+              f"{'yes' if r['steady'] else 'no':>6} {'yes' if r['agrees'] else 'no':>6}  {paired:>36} {tails}", file=file)
     s = summarise(rows)
     print(f"steady {s['steady']}/{s['entries']} ({100 * s['steady_fraction']:.0f} %), of which agree "
           f"{s['steady_agree']}/{s['steady']} ({100 * s['steady_agree_fraction']:.0f} %); all entries agreeing "
-          f"{s['all_agree']}/{s['entries']}", file=file)
+          f"{s['all_agree']}/{s['entries']}; gradient and difference apart beyond the trials' spread (*) "
+          f"{s['beyond_spread']}/{s['entries']}; entries with tail trials {s['with_tail_trials']}/{s['entries']}",
+          file=file)
 
 
 def main(argv=None) -> int:
