@@ -344,11 +344,7 @@ class Problem:
         added up in trial order, so the figures do not depend on the device or process count.
         ``reverse``: the gradient by reverse mode (``jax.grad`` through the fixed-length loop,
         each scan period rematerialised) instead of forward mode: the same derivative."""
-        table = self._smooth_table(step, temperature)
-        fn = _smooth_vg_reverse if reverse else _smooth_vg
-        run = lambda zz, t, *a: fn(self.smooth_cfg, self.space, _freeze(self.base), self.w, zz, *a, t)
-        total, valid, jac, total_exact, ci = self._trial_parts(
-            run, (jnp.asarray(z), jnp.float32(temperature)), step, table, (0, 0, (0, len(self.names)), 0, 0))
+        total, valid, jac, total_exact, ci = self._smooth_parts(z, step, temperature, reverse)
         if self.risk == "cvar":
             if reverse:
                 raise ValueError("the risk-averse objective needs every trial's gradient row: forward mode")
@@ -375,14 +371,20 @@ class Problem:
         :meth:`step_table`: the objective is ``total.sum() / max(valid.sum(), 1)``, its
         gradient ``jac.sum(0)`` over the same. For a spread of the gradient over trials
         (``pure_jax.bench.gradient_check``)."""
-        table = self._smooth_table(step, temperature)
-        shared = (jnp.asarray(z), jnp.float32(temperature))
         if grad:
-            run = lambda zz, t, *a: _smooth_vg(self.smooth_cfg, self.space, _freeze(self.base), self.w, zz, *a, t)
-            total, valid, jac, _, _ = self._trial_parts(run, shared, step, table, (0, 0, (0, len(self.names)), 0, 0))
-            return total, valid, jac
+            return self._smooth_parts(z, step, temperature)[:3]
+        table = self._smooth_table(step, temperature)
         run = lambda zz, t, *a: _smooth_value(self.smooth_cfg, self.space, _freeze(self.base), self.w, zz, *a, t)
-        return self._trial_parts(run, shared, step, table, (0, 0))
+        return self._trial_parts(run, (jnp.asarray(z), jnp.float32(temperature)), step, table, (0, 0))
+
+    def _smooth_parts(self, z, step: int, temperature: float, reverse: bool = False):
+        """Every trial's (weighted smooth sum, valid, gradient row in z, weighted exact sum, Ci);
+        by reverse mode one row, the gradient of the trials' sum (:func:`_smooth_vg_reverse_impl`)."""
+        table = self._smooth_table(step, temperature)
+        fn = _smooth_vg_reverse if reverse else _smooth_vg
+        run = lambda zz, t, *a: fn(self.smooth_cfg, self.space, _freeze(self.base), self.w, zz, *a, t)
+        return self._trial_parts(run, (jnp.asarray(z), jnp.float32(temperature)), step, table,
+                                 (0, 0, (0, len(self.names)), 0, 0))
 
     def _smooth_table(self, step: int, temperature: float) -> trials.TrialTable:
         """This process's share of the step's trials, for the smooth objective (temperature > 0)."""

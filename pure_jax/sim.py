@@ -713,15 +713,19 @@ class Trajectory(NamedTuple):
     done: Any    # (P,)
 
 
-def _run(cfg: SimConfig, params: ControllerParams, mode, profile, course, key, temperature, record: bool):
-    """The trial's loop: (the final :class:`LoopState`, a :class:`Trajectory` with ``record``, else None)."""
-    tes = rider_profile.tes_ranges(profile)
-    body = rider_profile.rider_body(profile)
-    mode = jnp.asarray(mode, jnp.int32)
+def _trial(cfg: SimConfig, params: ControllerParams, mode, profile, course, temperature) -> _Trial:
+    """What every scan period of the trial reads (:class:`_Trial`)."""
     form = loop_form(cfg, temperature)
     if not _is_number(temperature):       # a Python number stays static: one controller form traced
         temperature = jnp.asarray(temperature, form.dtype)
-    trial = _Trial(cfg, form, params, mode, temperature, profile, course, _geometry(course), tes, body)
+    return _Trial(cfg, form, params, jnp.asarray(mode, jnp.int32), temperature, profile, course, _geometry(course),
+                  rider_profile.tes_ranges(profile), rider_profile.rider_body(profile))
+
+
+def _run(cfg: SimConfig, params: ControllerParams, mode, profile, course, key, temperature, record: bool):
+    """The trial's loop: (the final :class:`LoopState`, a :class:`Trajectory` with ``record``, else None)."""
+    trial = _trial(cfg, params, mode, profile, course, temperature)
+    form = trial.form
     period = lambda st: _scan_period(trial, st)
     if cfg.remat:   # reverse mode recomputes each period's ticks from its carry (same values, less memory)
         period = jax.checkpoint(period)
@@ -747,6 +751,18 @@ def final_state(cfg: SimConfig, params: ControllerParams, mode, profile, course,
     :func:`rollout`'s metrics are read from, for diagnostics that need more (the per-box
     collision classes: bench/contacts_by_place.py)."""
     return _run(cfg, params, mode, profile, course, key, temperature, False)[0]
+
+
+def period_states(cfg: SimConfig, params: ControllerParams, mode, profile, course, key, temperature=0.0) -> LoopState:
+    """One trial's :class:`LoopState` after each of its ``cfg.n_periods`` scan periods (each leaf
+    with a leading period axis; a trial that is over stays as it ended), for diagnostics that
+    compare two rollouts period by period (``pure_jax.bench.gradient_jumps``)."""
+    trial = _trial(cfg, params, mode, profile, course, temperature)
+
+    def body_fn(s, _):
+        s = _scan_period(trial, s)
+        return s, s
+    return jax.lax.scan(body_fn, init_loop(cfg, params, profile, course, key), None, length=cfg.n_periods)[1]
 
 
 def rollout(cfg: SimConfig, params: ControllerParams, mode, profile, course, key, temperature=0.0,

@@ -66,6 +66,12 @@ def point_values(name: str) -> dict:
     return vals
 
 
+def to_u(names, values: dict) -> np.ndarray:
+    """Each tuned parameter's value as a fraction of its range (``P.LIVE_PARAMS[name].lo/.hi``)."""
+    from pure_jax import params as P
+    return np.array([(values[n] - P.LIVE_PARAMS[n].lo) / (P.LIVE_PARAMS[n].hi - P.LIVE_PARAMS[n].lo) for n in names])
+
+
 def _u_to_z(u):
     u = np.clip(np.asarray(u, np.float64), 1e-6, 1 - 1e-6)
     return np.log(u / (1 - u))
@@ -87,7 +93,7 @@ def check_point(problem, values: dict, temperature: float, steps=(0.02, 0.004), 
     names = problem.names
     lo = np.array([P.LIVE_PARAMS[n].lo for n in names])
     hi = np.array([P.LIVE_PARAMS[n].hi for n in names])
-    u0 = np.array([(values[n] - P.LIVE_PARAMS[n].lo) / (P.LIVE_PARAMS[n].hi - P.LIVE_PARAMS[n].lo) for n in names])
+    u0 = to_u(names, values)
     z0 = _u_to_z(u0)
     riders = np.asarray(problem.step_table(step).rider)
     t0 = time.perf_counter()

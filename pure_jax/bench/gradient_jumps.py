@@ -51,15 +51,14 @@ def _setup(args):
     jax.config.update("jax_enable_x64", True)
     import jax.numpy as jnp
     from optimise import tune
-    from pure_jax import params as P, sim
+    from pure_jax import sim
     from pure_jax.bench import gradient_check as gc
-    from pure_jax.rider import profile as rider_profile
 
     prob = gc.make_problem(args.seconds, args.riders)
     names = prob.names
     i = names.index(args.param)
     vals = gc.point_values(args.point)
-    u0 = np.array([(vals[n] - P.LIVE_PARAMS[n].lo) / (P.LIVE_PARAMS[n].hi - P.LIVE_PARAMS[n].lo) for n in names])
+    u0 = gc.to_u(names, vals)
     table = prob._smooth_table(0, args.temperature)
     profiles, courses, keys, _ = prob._inputs(0, table)
     cfg = dataclasses.replace(prob.smooth_cfg, early_exit=False)
@@ -76,15 +75,7 @@ def _setup(args):
         return sim.final_state(cfg, p, sim.MODE_SC, prof, course, key, temp).acc.lag
 
     def record(z, prof, course, key):
-        p = tune.params_from_z(z, names, base)
-        form = sim.loop_form(cfg, temp)
-        tr = sim._Trial(cfg, form, p, jnp.asarray(sim.MODE_SC, jnp.int32), temp, prof, course, sim._geometry(course),
-                        rider_profile.tes_ranges(prof), rider_profile.rider_body(prof))
-
-        def f(s, _):
-            s = sim._scan_period(tr, s)
-            return s, s
-        return jax.lax.scan(f, sim.init_loop(cfg, p, prof, course, key), None, length=cfg.n_periods)[1]
+        return sim.period_states(cfg, tune.params_from_z(z, names, base), sim.MODE_SC, prof, course, key, temp)
 
     return dict(jax=jax, jnp=jnp, u0=u0[i], z_at=z_at, lag_grid=jax.jit(jax.vmap(lag, in_axes=(0, None, None, None))),
                 lag=jax.jit(lag), record=jax.jit(record), profiles=profiles, courses=courses, keys=keys,
