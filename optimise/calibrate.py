@@ -34,15 +34,21 @@ unknowns converges in a handful of iterations of k + 1 + 4 batched evaluations, 
 CMA-ES would need hundreds of evaluations of an objective this noisy; the Jacobian gives
 the uncertainty too.
 
-Uncertainty: the Gauss-Newton covariance ``(J^T J + Lambda)^-1`` at the fit, with
-``Lambda`` the precision of a uniform prior over each declared range (SD = range /
-sqrt(12)), so a constant the study does not inform keeps about its prior SD. A constant
-is *identified* when the study shrinks its SD to at most half the prior's.
+Uncertainty: two kinds of noise make the fitted constants uncertain: the paper's cells
+(each weighted residual of unit variance) and the fit's own simulated riders, one draw of
+many (the covariance of the residuals over a bootstrap of those riders,
+:meth:`Simulator.residual_noise`). The covariance is the sandwich ``H^-1 (J^T (I + S) J +
+Lambda) H^-1`` at the fit, ``H = J^T J + Lambda``, ``S`` the simulated residuals' covariance
+and ``Lambda`` the precision of a uniform prior over each declared range (SD = range /
+sqrt(12)), so a constant the study does not inform keeps about its prior SD. A constant is
+*identified* when the study shrinks its SD to at most half the prior's.
 
-Validation the fit did not see: leave one course out; the fit's linearisation (the
-Jacobian at the full fit) refitted to the other three courses' own cells only, and the
-left-out course's pooled Ci and Tc simulated at that refit, with an interval (simulation
-over populations and the refit's uncertainty propagated through the Jacobian).
+Validation the fit did not see: leave one course out. For each course a fit of its own,
+from the centre of every declared range (a start no course informed), to the other three
+courses' own cells only (not the per-mode cells, which pool all four), the four fits in
+lockstep (:func:`fit_many`); the left-out course's pooled Ci and Tc simulated at each,
+with an interval (that fit's covariance through the Jacobian, and the draw of simulated
+riders).
 """
 from __future__ import annotations
 
@@ -53,6 +59,7 @@ import platform
 import subprocess
 import sys
 import time
+from typing import NamedTuple
 
 import jax
 import jax.numpy as jnp
@@ -77,6 +84,7 @@ COURSE_STATS = ("Tc", "Ct", "Cm", "Ci")
 WEAVE_SCALE = 0.05   # m/s over the weave threshold, summed over a population's riders, per unit of residual
 TC_CHANGE, TC_CHANGE_SCALE = 0.10, 0.01   # "without changing Tc": each 1 % beyond 10 % is one unit
 UNFINISHED_SCALE = 0.01   # the study's riders finished 478 of 480 trials: each 1 % unfinished is one unit
+BOOTSTRAP = 400   # bootstrap replicates of the residuals' simulation noise
 MIN_TRIALS = 512   # one chunk of trials_run's batches on two devices
 
 
@@ -88,10 +96,12 @@ class CalibrateConfig:
     trials: int = 1               # per rider, course and mode
     iterations: int = 4           # Levenberg-Marquardt iterations
     step: float = 0.08            # finite-difference step, share of each constant's range
+    loco_iterations: int = 3      # iterations of each leave-one-course-out fit (0: none)
 
     @classmethod
     def quick(cls, names=FIT_QUICK):
-        return cls(names=tuple(names), populations=1, riders=10, trials=1, iterations=1, step=0.1)
+        return cls(names=tuple(names), populations=1, riders=10, trials=1, iterations=1, step=0.1,
+                   loco_iterations=0)
 
 
 # ---------------------------------------------------------------- the simulated cells
@@ -123,10 +133,39 @@ class Simulator:
                 pops.append((seed, study.study_population(seed, cfg.riders, calib)[2]))
         res, _, n = study.run_protocol(self.values, pops, self.backend, self.progress, "calibrate",
                                        n_trials=cfg.trials, weave=True)
+        # every candidate's trials (a candidate's populations are consecutive), for bootstrap_cells
+        self.raw = {key: np.asarray(v)[: k * per_candidate].reshape((k, per_candidate) + np.shape(v)[1:])
+                    for key, v in res.items()}
         self.evaluations += k
         self.trials += k * per_candidate
         c = study.population_cells(res, n, self.groups, cfg.trials)
         return [{key: v.reshape(pad, cfg.populations)[i] for key, v in c.items()} for i in range(k)]
+
+    def bootstrap_cells(self, candidate=0, n_boot=BOOTSTRAP, seed=0) -> list[dict]:
+        """Table II cells of the last call's ``candidate`` (as :meth:`cells`) for ``n_boot``
+        redraws of its riders: the fit's populations are one draw of riders, and another draw
+        would give other cells. A bootstrap over riders, stratified by group (each population
+        keeps its ten riders of each group), a rider's trials resampled together."""
+        cfg = self.cfg
+        n = 2 * cfg.riders
+        g = np.asarray(self.groups)
+        rng = np.random.default_rng(seed)
+        x = {k: v[candidate].reshape((cfg.populations, n, -1) + v.shape[2:]) for k, v in self.raw.items()}
+        out = []
+        pick = np.arange(cfg.populations)[:, None]
+        for _ in range(n_boot):
+            idx = np.empty((cfg.populations, n), np.int64)
+            for gi in np.unique(g):
+                members = np.flatnonzero(g == gi)
+                idx[:, members] = rng.choice(members, size=(cfg.populations, len(members)))
+            res = {k: v[pick, idx].reshape((-1,) + v.shape[3:]) for k, v in x.items()}
+            out.append(study.population_cells(res, n, self.groups, cfg.trials))
+        return out
+
+    def residual_noise(self, problem: "Problem", candidate=0, n_boot=BOOTSTRAP) -> np.ndarray:
+        """Covariance of ``problem``'s weighted residuals over :meth:`bootstrap_cells`: the
+        noise the draw of simulated riders adds to them."""
+        return np.cov(np.array([problem.residuals(c) for c in self.bootstrap_cells(candidate, n_boot)]), rowvar=False)
 
 
 def residual_names(cells_used=None, findings=True) -> list[str]:
@@ -193,73 +232,116 @@ def prior_precision(names):
     return np.diag(12.0 / (hi - lo) ** 2)
 
 
-def covariance(J, names):
-    return np.linalg.inv(J.T @ J + prior_precision(names))
+def covariance(J, names, noise=None):
+    """Covariance of the fitted constants. Without ``noise``: the Gauss-Newton ``(J^T J +
+    Lambda)^-1``, the paper's cells the only noise (each weighted residual of unit variance).
+    With ``noise``, the covariance of the residuals that the simulated side adds
+    (:meth:`Simulator.residual_noise`): the sandwich ``H^-1 (J^T (I + noise) J + Lambda) H^-1``,
+    ``H = J^T J + Lambda``, the spread of the estimate when both the paper's riders and the
+    fit's simulated riders are one draw of many."""
+    lam = prior_precision(names)
+    h_inv = np.linalg.inv(J.T @ J + lam)
+    if noise is None:
+        return h_inv
+    meat = J.T @ (np.eye(len(J)) + noise) @ J + lam
+    cov = h_inv @ meat @ h_inv
+    return 0.5 * (cov + cov.T)
 
 
-def fit(sim: Simulator, target: dict, theta0: np.ndarray, progress=True, log=None, findings=True):
-    """Levenberg-Marquardt from ``theta0``; returns (theta, residuals, Jacobian, cells, history)."""
-    cfg = sim.cfg
-    names = cfg.names
-    bar = tqdm(total=cfg.iterations, desc="calibrate", unit="iteration", disable=not progress)
-    theta = np.asarray(theta0, np.float64)
-    history = []
-    J = None
-    for it in range(cfg.iterations + 1):
-        pts, h = jacobian_points(theta, names, cfg.step)
-        cells = sim.cells(pts)
-        rs = np.array([residuals(c, target, findings=findings) for c in cells])
-        r, here = rs[0], cells[0]
-        J = (rs[1:] - r).T / h
-        history.append({"iteration": it, "theta": theta.tolist(), "cost": float(r @ r)})
-        if it == cfg.iterations:
+class Problem(NamedTuple):
+    """One least-squares fit: its residuals (:func:`residuals`)."""
+
+    target: dict
+    cells_used: tuple | None = None   # None: every Table II cell and the findings
+    findings: bool = True
+
+    def residuals(self, cells: dict) -> np.ndarray:
+        return residuals(cells, self.target, self.cells_used, self.findings)
+
+
+class FitResult(NamedTuple):
+    theta: np.ndarray       # the fitted constants
+    r: np.ndarray           # residuals there
+    J: np.ndarray           # their Jacobian there (forward differences)
+    cells: dict             # the cells there
+    jac_cells: list         # the cells at the Jacobian's points (theta first)
+    h: np.ndarray           # the Jacobian's steps
+    candidate: int          # theta's row in the simulator's last call (Simulator.bootstrap_cells)
+    history: list
+
+
+def fit_many(sim, problems, theta0s, iterations, progress=True, log=None, desc="calibrate") -> list[FitResult]:
+    """Levenberg-Marquardt on several problems in lockstep: each iteration's Jacobian points
+    of every problem in one batch, then every problem's damping trials in another."""
+    names = sim.cfg.names
+    k = len(names)
+    bar = tqdm(total=iterations, desc=desc, unit="iteration", disable=not progress)
+    thetas = [np.asarray(t, np.float64) for t in theta0s]
+    histories = [[] for _ in problems]
+    for it in range(iterations + 1):
+        pts, hs = zip(*(jacobian_points(t, names, sim.cfg.step) for t in thetas))
+        cells = sim.cells(np.vstack(pts))
+        state = []
+        for j, (prob, h) in enumerate(zip(problems, hs)):
+            here = cells[j * (k + 1):(j + 1) * (k + 1)]
+            rs = np.array([prob.residuals(c) for c in here])
+            J = (rs[1:] - rs[0]).T / h
+            histories[j].append({"iteration": it, "theta": thetas[j].tolist(), "cost": float(rs[0] @ rs[0])})
+            state.append((rs[0], J, here, h))
+        if it == iterations:
             break
-        trial = lm_steps(theta, r, J, names)
-        trial_cells = sim.cells(trial)
-        costs = [float(np.sum(residuals(c, target, findings=findings) ** 2)) for c in trial_cells]
-        best = int(np.argmin(costs))
-        if costs[best] < r @ r:
-            theta = trial[best]
-        history[-1].update(trial_costs=costs, accepted=bool(costs[best] < r @ r))
+        trials = [lm_steps(t, r, J, names) for t, (r, J, _, _) in zip(thetas, state)]
+        trial_cells = sim.cells(np.vstack(trials))
+        n = len(DAMPING)
+        for j, prob in enumerate(problems):
+            r = state[j][0]
+            costs = [float(np.sum(prob.residuals(c) ** 2)) for c in trial_cells[j * n:(j + 1) * n]]
+            best = int(np.argmin(costs))
+            accepted = costs[best] < r @ r
+            if accepted:
+                thetas[j] = trials[j][best]
+            histories[j][-1].update(trial_costs=costs, accepted=bool(accepted))
         bar.update(1)
-        bar.set_postfix(cost=f"{min(costs[best], r @ r):.1f}")
+        total = sum(min(h[-1]["cost"], min(h[-1]["trial_costs"])) for h in histories)
+        bar.set_postfix(cost=f"{total:.1f}")
         if log:
-            log(f"iteration {it}: cost {r @ r:.2f} -> {min(costs[best], r @ r):.2f}")
+            log(f"iteration {it}: cost {sum(h[-1]['cost'] for h in histories):.2f} -> {total:.2f}")
     bar.close()
-    return theta, r, J, here, history
+    return [FitResult(thetas[j], r, J, here[0], here, h, j * (k + 1), histories[j])
+            for j, (r, J, here, h) in enumerate(state)]
 
 
-def loco(sim: Simulator, target: dict, theta, J, cells_full, names):
-    """Leave one course out (module docstring): per course, one Levenberg-Marquardt
-    iteration from the full fit on the other three courses' own cells (the full fit's
-    Jacobian, every damping value simulated, the best on those cells kept), and the left-out
-    course's Ci and Tc simulated there, with an interval."""
-    all_names = residual_names()
-    r_full = residuals(cells_full, target)
-    plans, points = [], []
-    for code in study.COURSE_CODES:
-        keep = [(k, c) for k in COURSE_STATS for c in study.COURSE_CODES if c != code]
-        idx = [all_names.index(f"{k} {c}") for k, c in keep]
-        trial = lm_steps(theta, r_full[idx], J[idx], names)
-        plans.append((code, keep, idx, len(points), len(trial)))
-        points.extend(trial)
-    cells = sim.cells(np.array(points))
+def fit(sim, target: dict, theta0: np.ndarray, progress=True, log=None, findings=True):
+    """Levenberg-Marquardt from ``theta0`` on one problem; returns (theta, residuals,
+    Jacobian, cells, history)."""
+    f = fit_many(sim, [Problem(target, None, findings)], [theta0], sim.cfg.iterations, progress, log)[0]
+    return f.theta, f.r, f.J, f.cells, f.history
+
+
+def loco_cells(code):
+    """The cells a fit leaving ``code`` out sees: the other three courses' own cells."""
+    return tuple((k, c) for k in COURSE_STATS for c in study.COURSE_CODES if c != code)
+
+
+def loco(sim: Simulator, target: dict, names, iterations, progress=True, log=None):
+    """Leave one course out (module docstring): per course, a fit from the centre of every
+    declared range (a start no course informed) to the other three courses' own cells,
+    the four fits in lockstep; the left-out course's Ci and Tc simulated at each, with an
+    interval from the fit's covariance through the Jacobian and the draw of simulated riders."""
+    lo, hi = _bounds(names)
+    problems = [Problem(target, loco_cells(code), False) for code in study.COURSE_CODES]
+    fits = fit_many(sim, problems, [0.5 * (lo + hi)] * len(problems), iterations, progress, log, "leave one out")
     out = {}
-    for code, keep, idx, at, n in plans:
-        costs = [float(np.sum(residuals(c, target, keep) ** 2)) for c in cells[at:at + n]]
-        own = float(np.sum(r_full[idx] ** 2))
-        best = int(np.argmin(costs))
-        pt, c = (points[at + best], cells[at + best]) if costs[best] < own else (theta, cells_full)
-        Jk = J[idx]
-        cov = np.linalg.inv(Jk.T @ Jk + prior_precision(names))
-        entry = {"theta": dict(zip(names, map(float, pt))), "cost_on_three_courses": min(own, costs[best])}
+    for code, prob, f in zip(study.COURSE_CODES, problems, fits):
+        cov = covariance(f.J, names, sim.residual_noise(prob, f.candidate))
+        boot = sim.bootstrap_cells(f.candidate)
+        entry = {"theta": dict(zip(names, map(float, f.theta))), "cost_on_three_courses": float(f.r @ f.r),
+                 "start": "centre of each declared range", "iterations": iterations}
         for k in ("Ci", "Tc"):
-            v = np.asarray(c[(k, code)], np.float64)
-            i = all_names.index(f"{k} {code}")
-            j = J[i] * max(target[k][code][1], SE_FLOOR)   # d cell / d theta
-            sim_var = float(np.var(v, ddof=1) / len(v)) if len(v) > 1 else 0.0
+            m = float(np.nanmean(f.cells[(k, code)]))
+            j = np.array([np.nanmean(c[(k, code)]) - m for c in f.jac_cells[1:]]) / f.h   # d cell / d theta
+            sim_var = float(np.var([np.nanmean(c[(k, code)]) for c in boot], ddof=1))
             sd = float(np.sqrt(j @ cov @ j + sim_var))
-            m = float(np.mean(v))
             paper, se = target[k][code]
             entry[k] = {"predicted": m, "low": m - 1.96 * sd, "high": m + 1.96 * sd, "paper": paper, "paper_se": se,
                         "within_2se": bool(abs(m - paper) <= 2 * se)}
@@ -334,6 +416,9 @@ def document(start: calibration.CalibrationFile, names, theta, cov, cells, targe
             "populations": cfg.populations, "riders_per_population": 2 * cfg.riders,
             "trials_per_rider_course_mode": cfg.trials, "population_seeds": f"{POPULATION_SEED}+p",
             "iterations": cfg.iterations, "fd_step": cfg.step, "history": history,
+            "leave_one_course_out_iterations": cfg.loco_iterations,
+            "covariance": "sandwich: the paper's SEs and the draw of simulated riders (a bootstrap over riders, "
+                          f"{BOOTSTRAP} draws), with a uniform prior over each range",
             "method": "Levenberg-Marquardt, forward-difference Jacobian under common random numbers",
         },
     }
@@ -391,21 +476,27 @@ def main(args) -> int:
         cfg = dataclasses.replace(cfg, populations=args.populations)
     if args.iterations is not None:
         cfg = dataclasses.replace(cfg, iterations=args.iterations)
+    if args.loco_iterations is not None:
+        cfg = dataclasses.replace(cfg, loco_iterations=args.loco_iterations)
     target = load_target(args.target) if args.target else study.PAPER_TABLE_II
     values = P.defaults()
     sim = Simulator(cfg, start.values, values, progress=not args.no_progress)
-    n_cand = (len(names) + 1 + len(DAMPING)) * cfg.iterations + len(names) + 1 + 4
+    k = len(names) + 1
+    n_cand = (k + len(DAMPING)) * cfg.iterations + k
+    n_cand += len(study.COURSE_CODES) * ((k + len(DAMPING)) * cfg.loco_iterations + k) if cfg.loco_iterations else 0
     print(f"calibrate: {len(names)} constants ({', '.join(names)}), {cfg.populations} populations of "
           f"{2 * cfg.riders} riders, about {n_cand * cfg.populations * 2 * cfg.riders * 8 * cfg.trials} trials",
           file=sys.stderr)
     theta0 = calibration.as_vector(start.values, names)
     findings = not args.target   # a table of one's own: its cells only
-    theta, r, J, cells, history = fit(sim, target, theta0, progress=not args.no_progress,
-                                      log=lambda m: print(m, file=sys.stderr), findings=findings)
-    cov = covariance(J, names)
+    log = lambda m: print(m, file=sys.stderr)   # noqa: E731
+    problem = Problem(target, None, findings)
+    f = fit_many(sim, [problem], [theta0], cfg.iterations, not args.no_progress, log)[0]
+    theta, r, J, cells, history = f.theta, f.r, f.J, f.cells, f.history
+    cov = covariance(J, names, sim.residual_noise(problem, f.candidate))
     fnd = {k: bool(v[0]) if len(v) == 1 else int(np.sum(v))
            for k, v in study.population_findings(cells).items()}
-    loco_out = loco(sim, target, theta, J, cells, names)
+    loco_out = loco(sim, target, names, cfg.loco_iterations, not args.no_progress, log) if cfg.loco_iterations else {}
     command = "pure-jax calibrate " + " ".join(sys.argv[2:]) if len(sys.argv) > 2 else "pure-jax calibrate"
     doc = document(start, names, theta, cov, cells, target, fnd, loco_out, history, cfg,
                    time.perf_counter() - t0, sim.trials, command, commit)

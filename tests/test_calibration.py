@@ -253,7 +253,13 @@ class _LinearSim:
             _meet_every_finding(cells)
             out.append(cells)
         assert len(names) == len(study.CELLS) + 12
+        self.last = out
         return out
+
+    def bootstrap_cells(self, candidate=0, n_boot=3):
+        return [self.last[candidate]] * n_boot   # no simulated riders: no draw to redo
+
+    residual_noise = calibrate.Simulator.residual_noise
 
 
 def test_levenberg_marquardt_recovers_a_linear_truth_and_its_covariance():
@@ -277,6 +283,68 @@ def test_levenberg_marquardt_recovers_a_linear_truth_and_its_covariance():
     hi = np.array([calibration.CONSTANTS[n].hi for n in names])
     expect = np.linalg.inv(J_true.T @ J_true + np.diag(12.0 / (hi - lo) ** 2))
     np.testing.assert_allclose(cov, expect, rtol=1e-5)
+
+
+def test_residual_noise_is_the_stratified_variance_of_a_mean_over_riders():
+    """One population, 10 + 10 riders, one trial: abu riders touch 0, 0.1, ..., 0.9 boxes in
+    every trial, mwcu riders 0.5. The mean over riders of the Ct cells then varies, over draws
+    of riders within each group, by (10/20)^2 var_abu / 10 with var_abu = 0.0825 (the
+    population variance of 0, 0.1, ..., 0.9): 0.0020625, so the residual of 'Ct no_sc' (SE 0.1)
+    has variance 0.20625 and the Tc residuals (every rider alike) none."""
+    cfg = calibrate.CalibrateConfig(names=("room_time",), populations=1, riders=10, trials=1)
+    sim = calibrate.Simulator.__new__(calibrate.Simulator)
+    sim.cfg, sim.groups = cfg, [0] * 10 + [1] * 10
+    per_rider = len(study.COURSE_CODES) * len(study.MODES)
+    ct = np.repeat(np.r_[np.arange(10) * 0.1, np.full(10, 0.5)], per_rider)
+    ones = np.ones_like(ct)
+    sim.raw = {k: v[None] for k, v in
+               {"Tc": 30 * ones, "Ct": ct, "Cm": 0 * ones, "Ci": ct, "completed": ones, "weave": 0 * ones}.items()}
+    noise = sim.residual_noise(calibrate.Problem(study.PAPER_TABLE_II, None, False), 0, n_boot=4000)
+    names = calibrate.residual_names(findings=False)
+    i = names.index("Ct no_sc")
+    assert noise[i, i] == pytest.approx(0.20625, rel=0.08)
+    assert noise[names.index("Tc no_sc"), names.index("Tc no_sc")] == pytest.approx(0.0, abs=1e-12)
+
+
+def test_sandwich_covariance_matches_the_spread_of_a_linear_fit():
+    """Linear cells y = J theta observed with unit paper noise plus simulation noise of a
+    known covariance S, the prior's centre drawn from the prior: the spread over 20,000 draws
+    of the regularised least-squares estimate is covariance(J, names, S), and without S the Gauss-Newton form is narrower."""
+    names = ("preferred_speed", "room_time", "anticipation")
+    rng = np.random.default_rng(3)
+    J = rng.normal(size=(12, 3)) * 4.0
+    B = rng.normal(size=(12, 12)) * 0.5
+    S = B @ B.T
+    lam = calibrate.prior_precision(names)
+    H_inv = np.linalg.inv(J.T @ J + lam)
+    e = rng.normal(size=(20000, 12)) + rng.normal(size=(20000, 12)) @ np.linalg.cholesky(S).T
+    u = rng.normal(size=(20000, 3)) / np.sqrt(np.diag(lam))   # the prior's centre, one draw of the prior
+    est = (e @ J + u @ lam) @ H_inv          # theta_hat - theta for each draw
+    emp = np.cov(est, rowvar=False)
+    cov = calibrate.covariance(J, names, S)
+    np.testing.assert_allclose(np.sqrt(np.diag(cov)), np.sqrt(np.diag(emp)), rtol=0.03)
+    assert np.all(np.diag(calibrate.covariance(J, names)) < np.diag(cov))
+
+
+def test_leave_one_course_out_fits_each_course_from_the_range_centres():
+    """Four fits in lockstep, each on three courses' own cells of a linear truth, from the
+    centre of every range: each lands on the truth, so each left-out course is predicted at
+    the paper's value."""
+    names = ("preferred_speed", "room_time", "anticipation")
+    cfg = calibrate.CalibrateConfig(names=names, step=0.05)
+    rng = np.random.default_rng(2)
+    A = rng.normal(size=(len(study.CELLS), 3)) * 5.0
+    truth = np.array([0.62, 0.11, 0.55])
+    paper = {k: dict(v) for k, v in study.PAPER_TABLE_II.items()}
+    b = np.array([paper[k][c][0] for k, c in study.CELLS]) - A @ truth
+    out = calibrate.loco(_LinearSim(cfg, A, b), paper, names, iterations=4, progress=False)
+    assert list(out) == list(study.COURSE_CODES)
+    for code, e in out.items():
+        np.testing.assert_allclose([e["theta"][n] for n in names], truth, atol=1e-6)
+        for k in ("Ci", "Tc"):
+            assert e[k]["predicted"] == pytest.approx(paper[k][code][0], abs=1e-4)
+            assert e[k]["low"] < e[k]["predicted"] < e[k]["high"] and e[k]["within_2se"]
+    assert out["STW"]["cost_on_three_courses"] < 1e-10
 
 
 @pytest.mark.slow
