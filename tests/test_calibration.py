@@ -348,14 +348,11 @@ def test_leave_one_course_out_fits_each_course_from_the_range_centres():
 
 
 @pytest.mark.slow
-@pytest.mark.not_yet
-@pytest.mark.xfail(strict=True, reason="not yet: with one population the fit's covariance leaves out the "
-                   "simulation's own noise, so --quick reports preferred_speed as identified (SD 0.043) and "
-                   "lands 0.15 m/s (3.4 SD) from the truth")
 def test_calibrate_quick_recovers_constants_from_a_table_it_produced(tmp_path):
     """From a table the simulator produced at known constants, with noise at the paper's SEs,
-    ``calibrate --quick`` recovers the constants it reports as identified within their
-    intervals (the fit sees the same populations, so the noise is the table's alone)."""
+    ``calibrate --quick`` recovers the constants it reports as identified within their 95 %
+    intervals. The intervals carry the draw of simulated riders as well as the table's noise;
+    the fit sees the riders that made the table, so here they are if anything wide."""
     cfg = calibrate.CalibrateConfig.quick()
     calibration.use()
     start = calibration.active().values
