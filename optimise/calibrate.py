@@ -29,8 +29,8 @@ constants', and finite differences are smooth enough to take.
 
 How: Levenberg-Marquardt on the weighted residuals, its Jacobian by forward differences
 (a step of ``step`` of each constant's range) in one batch with every trial step
-(several damping values, also one batch). A least-squares fit of 36 residuals in 8
-unknowns converges in a handful of iterations of k + 1 + 4 batched evaluations, where
+(several damping values, also one batch). A least-squares fit of 36 residuals in 16
+unknowns gains most in a handful of iterations of k + 1 + 4 batched evaluations, where
 CMA-ES would need hundreds of evaluations of an objective this noisy; the Jacobian gives
 the uncertainty too.
 
@@ -72,9 +72,12 @@ from pure_jax import params as P
 from pure_jax.errors import InputError
 from pure_jax.rider import calibration, profile as rider_profile
 
-#: The constants fitted by default, and by ``--quick``.
-FIT_DEFAULT = ("preferred_speed", "lat_accel", "room_time", "anticipation", "reaction_delay", "torso_wn",
-               "heading_lead", "lateral_gain")
+#: The constants fitted by default, and by ``--quick``. Not by default: torso_wn and torso_wn_min,
+#: which act through the clip of each rider's bandwidth to [torso_wn_min, torso_wn_max] (with the
+#: shipped file every rider's bandwidth sits at torso_wn_max), and yaw_gain.
+FIT_DEFAULT = ("preferred_speed", "lat_accel", "room_time", "anticipation", "reaction_delay", "heading_lead",
+               "lateral_gain", "jitter", "brake_judgement", "feedback_gain", "compliance", "steering_gain",
+               "torso_wn_max", "decel", "preview", "yaw_damping")
 FIT_QUICK = ("preferred_speed", "anticipation", "room_time")
 POPULATION_SEED = 7_000_000
 SE_FLOOR = 0.05
@@ -94,9 +97,9 @@ class CalibrateConfig:
     populations: int = 4          # populations of 2 x riders the simulated cells average over
     riders: int = 10              # per group and population
     trials: int = 1               # per rider, course and mode
-    iterations: int = 4           # Levenberg-Marquardt iterations
+    iterations: int = 3           # Levenberg-Marquardt iterations
     step: float = 0.08            # finite-difference step, share of each constant's range
-    loco_iterations: int = 3      # iterations of each leave-one-course-out fit (0: none)
+    loco_iterations: int = 2      # iterations of each leave-one-course-out fit (0: none)
 
     @classmethod
     def quick(cls, names=FIT_QUICK):

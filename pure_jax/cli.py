@@ -112,14 +112,14 @@ def _add_calibrate(sub):
                                    "identifiability and a leave-one-course-out check; writes CALIB.yaml (loadable "
                                    "with --calibration) and CALIB_cells.png.")
     p.add_argument("--out", required=True, help="output calibration YAML")
-    p.add_argument("--fit", nargs="+", metavar="NAME", help="constants to fit (default: preferred_speed lat_accel "
-                   "room_time anticipation reaction_delay torso_wn heading_lead lateral_gain)")
+    p.add_argument("--fit", nargs="+", metavar="NAME", help="constants to fit (default: every constant but torso_wn, "
+                   "torso_wn_min and yaw_gain; names: pure_jax/rider/calibration.py)")
     p.add_argument("--quick", action="store_true", help="three constants, one population, one iteration, no "
                    "leave-one-course-out (a smoke test, about 2 minutes)")
     p.add_argument("--populations", type=int, help="populations of 20 riders the simulated cells average over")
-    p.add_argument("--iterations", type=int, help="Levenberg-Marquardt iterations")
+    p.add_argument("--iterations", type=int, help="Levenberg-Marquardt iterations (default 3)")
     p.add_argument("--loco-iterations", type=int, help="iterations of each leave-one-course-out fit, from the centre "
-                   "of every range (default 3; 0: no leave-one-course-out; --quick: 0)")
+                   "of every range (default 2; 0: no leave-one-course-out; --quick: 0)")
     p.add_argument("--target", help="fit to this table instead of the paper's (YAML: stat -> column -> [mean, se])")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     _add_calibration_args(p)
