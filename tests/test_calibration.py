@@ -417,3 +417,12 @@ def test_randomise_flag_reaches_the_calibration(tmp_path):
             f"pure-jax: error: {path}: fitted: --randomise-calibration needs a file with fitted constants and their "
             "covariance"]
     assert calibration.load(calibration.SHIPPED).fitted, "the shipped file carries a covariance to draw from"
+
+
+def test_calibration_sweep_reads_changes_and_refuses_unknown_constants():
+    from pure_jax.bench.calibration_sweep import parse_change
+    assert parse_change("room_time=0.1,jitter=0.4") == {"room_time": 0.1, "jitter": 0.4}
+    with pytest.raises(InputError, match="room_tim"):
+        parse_change("room_tim=0.1")
+    with pytest.raises(InputError):
+        parse_change("room_time")
