@@ -37,7 +37,7 @@ the uncertainty too.
 Uncertainty: two kinds of noise make the fitted constants uncertain: the paper's cells
 (each weighted residual of unit variance) and the fit's own simulated riders, one draw of
 many (the covariance of the residuals over a bootstrap of those riders,
-:meth:`Simulator.residual_noise`). The covariance is the sandwich ``H^-1 (J^T (I + S) J +
+:func:`residual_noise`). The covariance is the sandwich ``H^-1 (J^T (I + S) J +
 Lambda) H^-1`` at the fit, ``H = J^T J + Lambda``, ``S`` the simulated residuals' covariance
 and ``Lambda`` the precision of a uniform prior over each declared range (SD = range /
 sqrt(12)), so a constant the study does not inform keeps about its prior SD. A constant is
@@ -165,11 +165,6 @@ class Simulator:
             out.append(study.population_cells(res, n, self.groups, cfg.trials))
         return out
 
-    def residual_noise(self, problem: "Problem", candidate=0, n_boot=BOOTSTRAP) -> np.ndarray:
-        """Covariance of ``problem``'s weighted residuals over :meth:`bootstrap_cells`: the
-        noise the draw of simulated riders adds to them."""
-        return np.cov(np.array([problem.residuals(c) for c in self.bootstrap_cells(candidate, n_boot)]), rowvar=False)
-
 
 def residual_names(cells_used=None, findings=True) -> list[str]:
     cells = study.CELLS if cells_used is None else cells_used
@@ -235,11 +230,17 @@ def prior_precision(names):
     return np.diag(12.0 / (hi - lo) ** 2)
 
 
+def residual_noise(problem: "Problem", boot_cells: list[dict]) -> np.ndarray:
+    """Covariance of ``problem``'s weighted residuals over cells of redrawn riders
+    (:meth:`Simulator.bootstrap_cells`): the noise the draw of simulated riders adds to them."""
+    return np.cov(np.array([problem.residuals(c) for c in boot_cells]), rowvar=False)
+
+
 def covariance(J, names, noise=None):
     """Covariance of the fitted constants. Without ``noise``: the Gauss-Newton ``(J^T J +
     Lambda)^-1``, the paper's cells the only noise (each weighted residual of unit variance).
     With ``noise``, the covariance of the residuals that the simulated side adds
-    (:meth:`Simulator.residual_noise`): the sandwich ``H^-1 (J^T (I + noise) J + Lambda) H^-1``,
+    (:func:`residual_noise`): the sandwich ``H^-1 (J^T (I + noise) J + Lambda) H^-1``,
     ``H = J^T J + Lambda``, the spread of the estimate when both the paper's riders and the
     fit's simulated riders are one draw of many."""
     lam = prior_precision(names)
@@ -336,8 +337,8 @@ def loco(sim: Simulator, target: dict, names, iterations, progress=True, log=Non
     fits = fit_many(sim, problems, [0.5 * (lo + hi)] * len(problems), iterations, progress, log, "leave one out")
     out = {}
     for code, prob, f in zip(study.COURSE_CODES, problems, fits):
-        cov = covariance(f.J, names, sim.residual_noise(prob, f.candidate))
         boot = sim.bootstrap_cells(f.candidate)
+        cov = covariance(f.J, names, residual_noise(prob, boot))
         entry = {"theta": dict(zip(names, map(float, f.theta))), "cost_on_three_courses": float(f.r @ f.r),
                  "start": "centre of each declared range", "iterations": iterations}
         for k in ("Ci", "Tc"):
@@ -496,7 +497,7 @@ def main(args) -> int:
     problem = Problem(target, None, findings)
     f = fit_many(sim, [problem], [theta0], cfg.iterations, not args.no_progress, log)[0]
     theta, r, J, cells, history = f.theta, f.r, f.J, f.cells, f.history
-    cov = covariance(J, names, sim.residual_noise(problem, f.candidate))
+    cov = covariance(J, names, residual_noise(problem, sim.bootstrap_cells(f.candidate)))
     fnd = {k: bool(v[0]) if len(v) == 1 else int(np.sum(v))
            for k, v in study.population_findings(cells).items()}
     loco_out = loco(sim, target, names, cfg.loco_iterations, not args.no_progress, log) if cfg.loco_iterations else {}

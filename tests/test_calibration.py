@@ -259,7 +259,6 @@ class _LinearSim:
     def bootstrap_cells(self, candidate=0, n_boot=3):
         return [self.last[candidate]] * n_boot   # no simulated riders: no draw to redo
 
-    residual_noise = calibrate.Simulator.residual_noise
 
 
 def test_levenberg_marquardt_recovers_a_linear_truth_and_its_covariance():
@@ -299,7 +298,8 @@ def test_residual_noise_is_the_stratified_variance_of_a_mean_over_riders():
     ones = np.ones_like(ct)
     sim.raw = {k: v[None] for k, v in
                {"Tc": 30 * ones, "Ct": ct, "Cm": 0 * ones, "Ci": ct, "completed": ones, "weave": 0 * ones}.items()}
-    noise = sim.residual_noise(calibrate.Problem(study.PAPER_TABLE_II, None, False), 0, n_boot=4000)
+    noise = calibrate.residual_noise(calibrate.Problem(study.PAPER_TABLE_II, None, False),
+                                     sim.bootstrap_cells(0, n_boot=4000))
     names = calibrate.residual_names(findings=False)
     i = names.index("Ct no_sc")
     assert noise[i, i] == pytest.approx(0.20625, rel=0.08)
