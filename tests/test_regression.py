@@ -81,11 +81,12 @@ def run():
 def test_the_loop_is_within_the_bounds_of_its_reference(run, reference):
     assert violations(run, reference) == {}
     # the batch exercises the loop: everyone moves, shared control changes the command and
-    # sounds the alarm, and some trial touches a box
+    # sounds the alarm, and some trial passes within 3 cm of a box (the shipped riders touch
+    # none in these 6 s; the collision classes have their own tests, test_world_collisions.py)
     sc = reference["mode"] == 3
     assert np.all(run["progress"] > 0.3)
     assert np.all(run["intrusiveness"][sc] > 1e-4) and np.any(run["alarm_fraction"][sc] > 0)
-    assert np.sum(run["Ct"] + run["Cm"]) > 0
+    assert np.min(run["min_clearance"]) < 0.03
 
 
 def test_a_one_percent_change_of_eta_breaks_the_bounds(run, reference):

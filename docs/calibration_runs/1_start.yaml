@@ -1,3 +1,4 @@
+# The calibration shipped before docs/calibration_runs/2_sixteen.yaml, with room_time set to 0.09 s and heading_lead to 0.45 m as the start of that fit (docs/calibration.md).
 format: pure-jax calibration 1
 constants:
   preferred_speed:

@@ -768,11 +768,11 @@ leave_one_course_out:
       paper_se: 2.8
       within_2se: false
 provenance:
-  command: pure-jax calibrate --calibration /work/diag/fit17/start.yaml --fit preferred_speed lat_accel room_time anticipation
+  command: pure-jax calibrate --calibration docs/calibration_runs/1_start.yaml --fit preferred_speed lat_accel room_time anticipation
     reaction_delay heading_lead lateral_gain jitter brake_judgement feedback_gain compliance steering_gain torso_wn_max decel
-    preview yaw_damping --iterations 3 --no-progress --out /work/diag/fit17/calib.yaml
+    preview yaw_damping --iterations 3 --no-progress --out docs/calibration_runs/2_sixteen.yaml
   commit: 632e40b
-  started_from: ../diag/fit17/start.yaml
+  started_from: docs/calibration_runs/1_start.yaml
   date: 2026-12-25 04:22 UTC
   machine: AMD EPYC; 2 cores; JAX 0.10.2
   seconds: 1323.8

@@ -636,11 +636,11 @@ findings:
   no_sc_ci_in_study_range: 4
 leave_one_course_out: {}
 provenance:
-  command: pure-jax calibrate --calibration /work/diag/fit17/calib.yaml --fit preferred_speed lat_accel room_time anticipation
+  command: pure-jax calibrate --calibration docs/calibration_runs/2_sixteen.yaml --fit preferred_speed lat_accel room_time anticipation
     reaction_delay heading_lead lateral_gain jitter brake_judgement feedback_gain compliance steering_gain torso_wn_max decel
-    preview yaw_damping --iterations 3 --loco-iterations 0 --no-progress --out /work/diag/fit17b/calib.yaml
+    preview yaw_damping --iterations 3 --loco-iterations 0 --no-progress --out docs/calibration_runs/3_sixteen_more.yaml
   commit: eec356c
-  started_from: ../diag/fit17/calib.yaml
+  started_from: docs/calibration_runs/2_sixteen.yaml
   date: 2026-12-25 04:39 UTC
   machine: AMD EPYC; 2 cores; JAX 0.10.2
   seconds: 827.7
