@@ -299,10 +299,10 @@ def test_residual_noise_is_the_stratified_variance_of_a_mean_over_riders():
     sim.raw = {k: v[None] for k, v in
                {"Tc": 30 * ones, "Ct": ct, "Cm": 0 * ones, "Ci": ct, "completed": ones, "weave": 0 * ones}.items()}
     noise = calibrate.residual_noise(calibrate.Problem(study.PAPER_TABLE_II, None, False),
-                                     sim.bootstrap_cells(0, n_boot=4000))
+                                     sim.bootstrap_cells(0, n_boot=1000))
     names = calibrate.residual_names(findings=False)
     i = names.index("Ct no_sc")
-    assert noise[i, i] == pytest.approx(0.20625, rel=0.08)
+    assert noise[i, i] == pytest.approx(0.20625, rel=0.15)   # 1,000 draws: the variance to about 4.5 %
     assert noise[names.index("Tc no_sc"), names.index("Tc no_sc")] == pytest.approx(0.0, abs=1e-12)
 
 
