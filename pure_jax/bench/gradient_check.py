@@ -203,7 +203,10 @@ def main(argv=None) -> int:
     ap.add_argument("--mode", choices=("fwd", "rev"), default="fwd",
                     help="fwd: Problem.smooth_value_and_grad (jacfwd); rev: the same by reverse mode")
     ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--calibration", metavar="FILE", help="rider model calibration (default: the shipped file)")
     args = ap.parse_args(argv)
+    from pure_jax.rider import calibration
+    calibration.use(args.calibration)
     problem = make_problem(args.seconds, args.riders, args.seed)
     rows = []
     t0 = time.perf_counter()

@@ -120,7 +120,10 @@ def main(argv=None) -> int:
     ap.add_argument("--grid", type=int, default=401)
     ap.add_argument("--jumps", type=int, default=6, help="largest jumps bisected per trial")
     ap.add_argument("--json")
+    ap.add_argument("--calibration", metavar="FILE", help="rider model calibration (default: the shipped file)")
     args = ap.parse_args(argv)
+    from pure_jax.rider import calibration
+    calibration.use(args.calibration)
     e = _setup(args)
     jax, z_at = e["jax"], e["z_at"]
     us = e["u0"] + np.linspace(-args.window, args.window, args.grid)

@@ -99,7 +99,10 @@ def main(argv=None) -> int:
     ap.add_argument("--abu", help="the file tuned for able-bodied users")
     ap.add_argument("--mwcu", help="the file tuned for manual wheelchair users")
     ap.add_argument("--json", required=True)
+    ap.add_argument("--calibration", metavar="FILE", help="rider model calibration (default: the shipped file)")
     a = ap.parse_args(argv)
+    from pure_jax.rider import calibration
+    calibration.use(a.calibration)
     files = {g: p for g, p in (("abu", a.abu), ("mwcu", a.mwcu)) if p}
     if not files:
         ap.error("give --abu and/or --mwcu")
