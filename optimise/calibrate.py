@@ -154,12 +154,12 @@ class Simulator:
         g = np.asarray(self.groups)
         rng = np.random.default_rng(seed)
         x = {k: v[candidate].reshape((cfg.populations, n, -1) + v.shape[2:]) for k, v in self.raw.items()}
+        strata = [np.flatnonzero(g == gi) for gi in np.unique(g)]
         out = []
         pick = np.arange(cfg.populations)[:, None]
         for _ in range(n_boot):
             idx = np.empty((cfg.populations, n), np.int64)
-            for gi in np.unique(g):
-                members = np.flatnonzero(g == gi)
+            for members in strata:
                 idx[:, members] = rng.choice(members, size=(cfg.populations, len(members)))
             res = {k: v[pick, idx].reshape((-1,) + v.shape[3:]) for k, v in x.items()}
             out.append(study.population_cells(res, n, self.groups, cfg.trials))
@@ -313,13 +313,6 @@ def fit_many(sim, problems, theta0s, iterations, progress=True, log=None, desc="
     bar.close()
     return [FitResult(thetas[j], r, J, here[0], here, h, j * (k + 1), histories[j])
             for j, (r, J, here, h) in enumerate(state)]
-
-
-def fit(sim, target: dict, theta0: np.ndarray, progress=True, log=None, findings=True):
-    """Levenberg-Marquardt from ``theta0`` on one problem; returns (theta, residuals,
-    Jacobian, cells, history)."""
-    f = fit_many(sim, [Problem(target, None, findings)], [theta0], sim.cfg.iterations, progress, log)[0]
-    return f.theta, f.r, f.J, f.cells, f.history
 
 
 def loco_cells(code):

@@ -183,13 +183,14 @@ def figure(out: dict, path: str):
 
 def main(argv=None) -> int:
     from pure_jax.fileio import write_json
+    from pure_jax.cli import add_calibration_args
     from pure_jax.rider import calibration
     ap = argparse.ArgumentParser(prog="python -m optimise.weave", description=__doc__.split("\n\n")[0])
     ap.add_argument("--out", required=True, help="output directory (weave.json, weave.png)")
     ap.add_argument("--vary", nargs="+", metavar="CHANGE", help="NAME=VALUE or NAME*FACTOR (rider traits), "
                     "NAME=VALUE (live parameters)")
     ap.add_argument("--riders", type=int, default=40, help="riders per group (default 40)")
-    ap.add_argument("--calibration", help="rider calibration (default: the shipped one)")
+    add_calibration_args(ap)
     ap.add_argument("--course", nargs="+", help="only these of the check's courses (by name)")
     a = ap.parse_args(argv)
     calibration.use(a.calibration)

@@ -55,7 +55,9 @@ def _add_step_response(sub):
     p.set_defaults(handler="pure_jax.dynamics.step_response:main")
 
 
-def _add_calibration_args(p, randomise=False):
+def add_calibration_args(p, randomise=False):
+    """``--calibration FILE`` (and ``--randomise-calibration``) on a parser; the caller passes them to
+    :func:`pure_jax.rider.calibration.use` (the CLI does it before every handler)."""
     p.add_argument("--calibration", metavar="FILE", help="rider model calibration (YAML from pure-jax calibrate; "
                    "default: the one shipped in the package)")
     if randomise:
@@ -85,7 +87,7 @@ def _add_evaluate(sub):
     p.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
     p.add_argument("--backend", choices=("reduced", "mjx"), default="reduced", help="physics backend (default reduced)")
     p.add_argument("--json", required=True, help="output JSON")
-    _add_calibration_args(p, randomise=True)
+    add_calibration_args(p, randomise=True)
     p.set_defaults(handler="optimise.evaluate:main")
 
 
@@ -101,7 +103,7 @@ def _add_study(sub):
                    "(writes seeds.json and seeds_cells.png)")
     p.add_argument("--riders", type=int, default=10, help="riders per group (default 10, as the study)")
     p.add_argument("--backend", choices=("reduced", "mjx"), default="reduced", help="physics backend (default reduced)")
-    _add_calibration_args(p)
+    add_calibration_args(p)
     p.set_defaults(handler="optimise.study:main")
 
 
@@ -122,7 +124,7 @@ def _add_calibrate(sub):
                    "of every range (default 2; 0: no leave-one-course-out; --quick: 0)")
     p.add_argument("--target", help="fit to this table instead of the paper's (YAML: stat -> column -> [mean, se])")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
-    _add_calibration_args(p)
+    add_calibration_args(p)
     p.set_defaults(handler="optimise.calibrate:main")
 
 
@@ -165,7 +167,7 @@ def _add_tune(sub):
     p.add_argument("--weights", metavar="NAME=V,...",
                    help="objective weights over the group's defaults, e.g. time=3,ci=2 (names: ci time intrusion "
                         "oscillation effort ci_per_penetration; optimise/objective.py)")
-    _add_calibration_args(p, randomise=True)
+    add_calibration_args(p, randomise=True)
     p.set_defaults(handler="optimise.tune:main")
 
 
@@ -186,7 +188,7 @@ def _add_objective(sub):
     p.add_argument("--weights", metavar="NAME=V,...", help="objective weights over the group's defaults")
     p.add_argument("--seed", type=int, default=0, help="the tuning job's seed (default 0)")
     p.add_argument("--json", required=True, help="output JSON: values, grad, temperature, trials, nonfinite")
-    _add_calibration_args(p, randomise=False)
+    add_calibration_args(p, randomise=False)
     p.set_defaults(handler="optimise.tune:objective_main")
 
 

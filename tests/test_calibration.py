@@ -271,7 +271,9 @@ def test_levenberg_marquardt_recovers_a_linear_truth_and_its_covariance():
     y_true = A @ truth
     b = np.array([paper[k][c][0] for k, c in study.CELLS]) - y_true   # the paper's table at the truth
     sim = _LinearSim(cfg, A, b)
-    theta, r, J, _, history = calibrate.fit(sim, paper, np.array([0.7, 0.09, 0.7]), progress=False)
+    f = calibrate.fit_many(sim, [calibrate.Problem(paper)], [np.array([0.7, 0.09, 0.7])], cfg.iterations,
+                           progress=False)[0]
+    theta, J, history = f.theta, f.J, f.history
     np.testing.assert_allclose(theta, truth, atol=1e-6)
     assert history[-1]["cost"] < 1e-10
     se = np.array([max(paper[k][c][1], calibrate.SE_FLOOR) for k, c in study.CELLS])

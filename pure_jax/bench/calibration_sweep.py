@@ -33,7 +33,8 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("changes", nargs="*", metavar="NAME=V[,NAME=V]")
     ap.add_argument("--populations", type=int, default=2)
-    ap.add_argument("--calibration", metavar="FILE")
+    from pure_jax.cli import add_calibration_args
+    add_calibration_args(ap)
     a = ap.parse_args()
     from optimise import calibrate
     from pure_jax import params as P

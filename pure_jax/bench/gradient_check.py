@@ -203,7 +203,8 @@ def main(argv=None) -> int:
     ap.add_argument("--mode", choices=("fwd", "rev"), default="fwd",
                     help="fwd: Problem.smooth_value_and_grad (jacfwd); rev: the same by reverse mode")
     ap.add_argument("--seed", type=int, default=0)
-    ap.add_argument("--calibration", metavar="FILE", help="rider model calibration (default: the shipped file)")
+    from pure_jax.cli import add_calibration_args
+    add_calibration_args(ap)
     args = ap.parse_args(argv)
     from pure_jax.rider import calibration
     calibration.use(args.calibration)

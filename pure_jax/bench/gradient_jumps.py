@@ -120,7 +120,8 @@ def main(argv=None) -> int:
     ap.add_argument("--grid", type=int, default=401)
     ap.add_argument("--jumps", type=int, default=6, help="largest jumps bisected per trial")
     ap.add_argument("--json")
-    ap.add_argument("--calibration", metavar="FILE", help="rider model calibration (default: the shipped file)")
+    from pure_jax.cli import add_calibration_args
+    add_calibration_args(ap)
     args = ap.parse_args(argv)
     from pure_jax.rider import calibration
     calibration.use(args.calibration)

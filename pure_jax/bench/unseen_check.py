@@ -99,7 +99,8 @@ def main(argv=None) -> int:
     ap.add_argument("--abu", help="the file tuned for able-bodied users")
     ap.add_argument("--mwcu", help="the file tuned for manual wheelchair users")
     ap.add_argument("--json", required=True)
-    ap.add_argument("--calibration", metavar="FILE", help="rider model calibration (default: the shipped file)")
+    from pure_jax.cli import add_calibration_args
+    add_calibration_args(ap)
     a = ap.parse_args(argv)
     from pure_jax.rider import calibration
     calibration.use(a.calibration)
