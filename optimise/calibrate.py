@@ -48,7 +48,9 @@ from the centre of every declared range (a start no course informed), to the oth
 courses' own cells only (not the per-mode cells, which pool all four), the four fits in
 lockstep (:func:`fit_many`); the left-out course's pooled Ci and Tc simulated at each,
 with an interval (that fit's covariance through the Jacobian, and the draw of simulated
-riders).
+riders). When the starting calibration holds such fits (the same constants, from the centres,
+to the same target), each goes on from its own point (:func:`loco_resume`): none of them saw
+its course, so neither does the continuation, and the file counts the iterations of both.
 """
 from __future__ import annotations
 
@@ -320,20 +322,43 @@ def loco_cells(code):
     return tuple((k, c) for k in COURSE_STATS for c in study.COURSE_CODES if c != code)
 
 
-def loco(sim: Simulator, target: dict, names, iterations, progress=True, log=None):
+LOCO_START = "centre of each declared range"
+
+
+def loco_resume(document: dict, names, target_label: str) -> dict:
+    """The leave-one-course-out fits of a calibration file, to go on from: ``{code: (theta,
+    iterations done)}`` when the file holds one for every course, over ``names``, from the range
+    centres, to the same target; else ``{}`` (start from the centres). Each of those points was
+    fitted without its course, so going on from it keeps the course unseen."""
+    prev = document.get("leave_one_course_out") or {}
+    if document.get("target") != target_label or set(prev) != set(study.COURSE_CODES):
+        return {}
+    out = {}
+    for code, e in prev.items():
+        theta = e.get("theta") or {}
+        if list(theta) != list(names) or e.get("start") != LOCO_START:
+            return {}
+        out[code] = (np.array([theta[n] for n in names], np.float64), int(e["iterations"]))
+    return out
+
+
+def loco(sim: Simulator, target: dict, names, iterations, progress=True, log=None, resume=None):
     """Leave one course out (module docstring): per course, a fit from the centre of every
     declared range (a start no course informed) to the other three courses' own cells,
     the four fits in lockstep; the left-out course's Ci and Tc simulated at each, with an
-    interval from the fit's covariance through the Jacobian and the draw of simulated riders."""
+    interval from the fit's covariance through the Jacobian and the draw of simulated riders.
+    ``resume`` (:func:`loco_resume`): go on from those fits instead of the centres."""
     lo, hi = _bounds(names)
     problems = [Problem(target, loco_cells(code), False) for code in study.COURSE_CODES]
-    fits = fit_many(sim, problems, [0.5 * (lo + hi)] * len(problems), iterations, progress, log, "leave one out")
+    resume = resume or {}
+    starts = [resume[c][0] if c in resume else 0.5 * (lo + hi) for c in study.COURSE_CODES]
+    fits = fit_many(sim, problems, starts, iterations, progress, log, "leave one out")
     out = {}
     for code, prob, f in zip(study.COURSE_CODES, problems, fits):
         boot = sim.bootstrap_cells(f.candidate)
         cov = covariance(f.J, names, residual_noise(prob, boot))
         entry = {"theta": dict(zip(names, map(float, f.theta))), "cost_on_three_courses": float(f.r @ f.r),
-                 "start": "centre of each declared range", "iterations": iterations}
+                 "start": LOCO_START, "iterations": iterations + (resume[code][1] if code in resume else 0)}
         for k in ("Ci", "Tc"):
             m = float(np.nanmean(f.cells[(k, code)]))
             j = np.array([np.nanmean(c[(k, code)]) - m for c in f.jac_cells[1:]]) / f.h   # d cell / d theta
@@ -493,12 +518,17 @@ def main(args) -> int:
     cov = covariance(J, names, residual_noise(problem, sim.bootstrap_cells(f.candidate)))
     fnd = {k: bool(v[0]) if len(v) == 1 else int(np.sum(v))
            for k, v in study.population_findings(cells).items()}
-    loco_out = loco(sim, target, names, cfg.loco_iterations, not args.no_progress, log) if cfg.loco_iterations else {}
+    target_label = args.target or "the paper's Table II and text findings"
+    resume = loco_resume(start.document, names, target_label)
+    if resume:
+        log(f"leave one course out: going on from the {resume[study.COURSE_CODES[0]][1]} iterations in {start.source}")
+    loco_out = (loco(sim, target, names, cfg.loco_iterations, not args.no_progress, log, resume)
+                if cfg.loco_iterations else {})
     command = "pure-jax calibrate " + " ".join(sys.argv[2:]) if len(sys.argv) > 2 else "pure-jax calibrate"
     doc = document(start, names, theta, cov, cells, target, fnd, loco_out, history, cfg,
                    time.perf_counter() - t0, sim.trials, command, commit)
     doc["residuals"] = dict(zip(residual_names(findings=findings), map(float, r)))
-    doc["target"] = args.target or "the paper's Table II and text findings"
+    doc["target"] = target_label
     write_yaml(args.out, doc)
     png = os.path.splitext(args.out)[0] + "_cells.png"
     fig_fit(doc, png)

@@ -121,7 +121,8 @@ def _add_calibrate(sub):
     p.add_argument("--populations", type=int, help="populations of 20 riders the simulated cells average over")
     p.add_argument("--iterations", type=int, help="Levenberg-Marquardt iterations (default 3)")
     p.add_argument("--loco-iterations", type=int, help="iterations of each leave-one-course-out fit, from the centre "
-                   "of every range (default 2; 0: no leave-one-course-out; --quick: 0)")
+                   "of every range or on from the starting calibration's own such fits (default 2; 0: no "
+                   "leave-one-course-out; --quick: 0)")
     p.add_argument("--target", help="fit to this table instead of the paper's (YAML: stat -> column -> [mean, se])")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     add_calibration_args(p)

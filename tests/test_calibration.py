@@ -428,3 +428,32 @@ def test_calibration_sweep_reads_changes_and_refuses_unknown_constants():
         parse_change("room_tim=0.1")
     with pytest.raises(InputError):
         parse_change("room_time")
+
+
+def test_leave_one_course_out_goes_on_from_a_files_own_fits_of_the_same_problem():
+    """A file's leave-one-out fits are resumed only when they fitted the same constants, from
+    the range centres, to the same target; with no further iteration each stays where the file
+    left it, and the iterations of both runs are counted."""
+    names = ("preferred_speed", "room_time", "anticipation")
+    label = "the paper's Table II and text findings"
+    points = {c: {n: 0.5 + 0.01 * i + 0.1 * j for j, n in enumerate(names)}
+              for i, c in enumerate(study.COURSE_CODES)}
+    doc = {"target": label, "leave_one_course_out": {
+        c: {"theta": points[c], "start": calibrate.LOCO_START, "iterations": 2} for c in study.COURSE_CODES}}
+    resume = calibrate.loco_resume(doc, names, label)
+    assert sorted(resume) == sorted(study.COURSE_CODES)
+    assert calibrate.loco_resume(doc, names, "my table") == {}
+    assert calibrate.loco_resume(doc, names[:2], label) == {}
+    assert calibrate.loco_resume({"target": label}, names, label) == {}
+    part = dict(doc, leave_one_course_out={c: doc["leave_one_course_out"][c] for c in study.COURSE_CODES[:3]})
+    assert calibrate.loco_resume(part, names, label) == {}
+
+    cfg = calibrate.CalibrateConfig(names=names, step=0.05)
+    rng = np.random.default_rng(3)
+    A = rng.normal(size=(len(study.CELLS), 3)) * 5.0
+    paper = {k: dict(v) for k, v in study.PAPER_TABLE_II.items()}
+    b = np.array([paper[k][c][0] for k, c in study.CELLS]) - A @ np.array([0.62, 0.11, 0.55])
+    out = calibrate.loco(_LinearSim(cfg, A, b), paper, names, iterations=0, progress=False, resume=resume)
+    for c, e in out.items():
+        assert e["theta"] == pytest.approx(points[c], abs=1e-12)
+        assert e["iterations"] == 2 and e["start"] == calibrate.LOCO_START
