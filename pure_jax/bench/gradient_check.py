@@ -145,6 +145,24 @@ def check_point(problem, values: dict, temperature: float, steps=(0.02, 0.004), 
     return rows
 
 
+def trial_outcomes(problem, values: dict, step: int = 0) -> dict:
+    """How the step's trials end at ``values`` (the exact loop, shared control on): a gradient
+    at a point where the trials crash is the derivative of when they crash. Counts over the
+    trials: finished, ended by a collision failure or a fall, and the mean time simulated."""
+    import jax
+    import jax.numpy as jnp
+    from optimise import tune
+    from pure_jax import params as P
+    table = problem.step_table(step)
+    prof, courses, keys, _ = problem._inputs(step, table)
+    z = jnp.asarray(_u_to_z(to_u(problem.names, values)), jnp.float32)
+    base = tuple(sorted(P.complete(problem.base).items()))
+    res = jax.jit(lambda *a: tune._sc_results(problem.sim_cfg, problem.space, base, z, *a, 0.0))(prof, courses, keys)
+    done, fail, fell = (np.asarray(res[k]) > 0 for k in ("completed", "failures", "fell"))
+    return {"trials": int(done.size), "finished": int(done.sum()), "ended_by_failure": int((fail & ~done).sum()),
+            "fell": int(fell.sum()), "mean_seconds": float(np.mean(np.asarray(res["sim_time"])))}
+
+
 def reverse_value_and_grad(problem, z0, step: int, temperature: float):
     """The smooth objective and its gradient in z by reverse mode (:meth:`Problem.smooth_value_and_grad`
     with ``reverse=True``: ``jax.grad`` through the fixed-length, rematerialised loop)."""
@@ -209,9 +227,12 @@ def main(argv=None) -> int:
     from pure_jax.rider import calibration
     calibration.use(args.calibration)
     problem = make_problem(args.seconds, args.riders, args.seed)
-    rows = []
+    rows, outcomes = [], {}
     t0 = time.perf_counter()
     for pt in args.points:
+        outcomes[pt] = o = trial_outcomes(problem, point_values(pt))
+        print(f"[{pt}: {o['finished']}/{o['trials']} trials finish, {o['ended_by_failure']} end by a collision failure"
+              f" or a fall ({o['fell']} falls), {o['mean_seconds']:.1f} s simulated on average]", file=sys.stderr)
         for temp in args.temperatures:
             for r in check_point(problem, point_values(pt), temp, tuple(args.steps), mode=args.mode):
                 rows.append(dict(r, point=pt, temperature=temp))
@@ -222,7 +243,7 @@ def main(argv=None) -> int:
         with atomic_path(args.json) as tmp:
             with open(tmp, "w") as f:
                 json.dump({"seconds": args.seconds, "steps": args.steps, "mode": args.mode, "rows": rows,
-                           "summary": summarise(rows), "wall_s": time.perf_counter() - t0}, f, indent=1)
+                           "outcomes": outcomes, "summary": summarise(rows), "wall_s": time.perf_counter() - t0}, f, indent=1)
     return 0
 
 
