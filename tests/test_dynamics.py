@@ -329,6 +329,30 @@ def test_step_response_shape(name):
     assert not scenarios(name)["fallen"][IDX["step_55"]].any()
 
 
+@pytest.mark.parametrize("eps,d", [(0.0, 20), (0.8, 20), (0.96, 5)])
+def test_cascade_gain_limit_of_a_pure_delay_is_where_its_characteristic_roots_leave_the_unit_circle(eps, d):
+    """For a robot that answers a command d ticks late and exactly, the node's loop (c_k = -z v_{k-1},
+    s_k = (1 - eps) c_k + eps s_{k-1}, v_k = s_{k-d}) has the characteristic polynomial
+    q^(d+1) - eps q^d + (1 - eps) z: its stability limit in z from numpy's roots, against the
+    step-response bisection (with eps = 0 the limit is exactly 1: |q|^(d+1) = z)."""
+    from pure_jax.dynamics import step_response as sr
+
+    def largest_root(z):
+        c = np.zeros(d + 2)
+        c[0], c[1], c[-1] = 1.0, -eps, (1.0 - eps) * z
+        return np.max(np.abs(np.roots(c)))
+    lo, hi = 0.0, 10.0
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if largest_root(mid) < 1.0 else (lo, mid)
+    t = (np.arange(600) + 1) * 0.005
+    resp = {"t": t, "v": 0.5 * (np.arange(600) >= d)}
+    got = sr.cascade_gain_limit(resp, 0.5, eps, seconds=30.0, tol=1e-3)
+    assert got == pytest.approx(lo, rel=0.01)
+    if eps == 0.0:
+        assert lo == pytest.approx(1.0, abs=1e-6)
+
+
 @pytest.mark.slow
 def test_step_response_backends_agree():
     rmse = np.sqrt(np.mean((_step_trace("reduced") - _step_trace("mjx")) ** 2))

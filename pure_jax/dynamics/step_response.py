@@ -21,33 +21,78 @@ def get_backend(name: str) -> Backend:
     raise InputError("--backend", "", f"unknown backend {name!r} (reduced or mjx)")
 
 
-def rollout_fn(backend: Backend, n_steps: int):
-    """A jitted function (speed) -> (v (T,), tilt (T,)): nominal rider, no rider torque, no push."""
+#: The speed-tracking cascade's low-pass values at which :func:`cascade_gain_limit` is reported:
+#: the node's default and the one its launch file notes for human tests (facts.md).
+CASCADE_EPSILONS = (0.96, 0.8)
+
+
+def rollout_fn(backend: Backend, n_steps: int, axis: int = 0):
+    """A jitted function (speed) -> (v (T,), tilt (T,)) along ``axis`` (0 forward, 1 left):
+    nominal rider, no rider torque, no push."""
 
     def run(speed):
         rider = _robot.nominal_rider()
         s0 = backend.init(rider, jnp.zeros(3))
-        cmd = command(speed, 0.0, 0.0)
+        cmd = command(speed, 0.0, 0.0) if axis == 0 else command(0.0, speed, 0.0)
         zero = jnp.zeros(2, jnp.float32)
 
         def body(s, _):
             s = backend.step(s, cmd, zero, zero, rider)
             o = backend.observe(s)
-            return s, (o.vel_robot[0], o.tilt[0])
+            return s, (o.vel_robot[axis], o.tilt[axis])
 
         return jax.lax.scan(body, s0, None, length=n_steps)[1]
 
     return jax.jit(run)
 
 
-def step_response(backend: Backend | str, speed: float = 0.5, seconds: float = 3.0) -> dict:
-    """{"t": (T,) s, "v": (T,) m/s forward, "tilt": (T,) rad forward}, sampled at the control rate
-    (the state after each control period; t = (k + 1) dt)."""
+def step_response(backend: Backend | str, speed: float = 0.5, seconds: float = 3.0, axis: int = 0) -> dict:
+    """{"t": (T,) s, "v": (T,) m/s, "tilt": (T,) rad} along ``axis`` (0 forward, 1 left), sampled
+    at the control rate (the state after each control period; t = (k + 1) dt)."""
     be = get_backend(backend) if isinstance(backend, str) else backend
     n = int(round(seconds / be.dt))
-    v, tilt = rollout_fn(be, n)(jnp.float32(speed))
+    v, tilt = rollout_fn(be, n, axis)(jnp.float32(speed))
     t = (np.arange(n) + 1) * be.dt
     return {"t": t, "v": np.asarray(v, np.float64), "tilt": np.asarray(tilt, np.float64)}
+
+
+def _impulse_grows(h, gain: float, epsilon: float, n: int) -> bool:
+    """Whether the loop ``c = -gain v`` (one tick late), low-passed ``s = c - epsilon (c - s_prev)``,
+    ``v = h * s`` (convolution), kicked by a unit command, is larger over its last quarter than
+    its first."""
+    v, s_hist, old = np.zeros(n), np.zeros(n), 0.0
+    for k in range(n):
+        c = -gain * v[k - 1] if k else 1.0
+        old = c - epsilon * (c - old)
+        s_hist[k] = old
+        m = min(k + 1, len(h))
+        v[k] = h[:m] @ s_hist[k::-1][:m]
+    q = n // 4
+    return bool(np.max(np.abs(v[-q:])) > np.max(np.abs(v[:q])))
+
+
+def cascade_gain_limit(resp: dict, speed: float, epsilon: float, seconds: float = 20.0, tol: float = 0.005) -> float:
+    """The largest gain of the node's speed-tracking cascade (``FB_coef * zeta`` forward,
+    ``LR_coef * zeta`` sideways) at which the loop it closes around this response is stable.
+
+    With the rider commanding nothing along the axis, the node asks for ``-z v`` (onboard.md
+    step 6: the gate is shut only when the robot moves the intended way slower than intended),
+    low-passes it (step 7) and the robot answers as in ``resp`` (sampled at the node's rate),
+    linearised: its impulse response is the step response's increments over ``speed``. The
+    limit is found by bisection on whether a kick dies out within ``seconds``; the robot's
+    lean-before-it-moves dip is what bounds it (a response that is a pure delay gives 1)."""
+    v = np.asarray(resp["v"], np.float64) / speed
+    h = np.diff(np.concatenate([[0.0], v]))
+    n = int(round(seconds / float(resp["t"][1] - resp["t"][0])))
+    lo, hi = 0.0, 1.0
+    while not _impulse_grows(h, hi, epsilon, n):
+        lo, hi = hi, 2.0 * hi
+        if hi > 1e3:
+            return float("inf")
+    while hi - lo > tol * hi:
+        mid = 0.5 * (lo + hi)
+        lo, hi = (lo, mid) if _impulse_grows(h, mid, epsilon, n) else (mid, hi)
+    return 0.5 * (lo + hi)
 
 
 def summary(resp: dict, speed: float) -> dict:
@@ -85,8 +130,15 @@ def main(args) -> int:
     t0 = time.time()
     resp = step_response(args.backend, args.speed, args.seconds)
     print(_line(args.backend, summary(resp, args.speed)) + f" ({time.time() - t0:.1f} s)", flush=True)
+    side = step_response(args.backend, args.speed, args.seconds, axis=1)
+    limits = {axis: {str(e): cascade_gain_limit(r, args.speed, e) for e in CASCADE_EPSILONS}
+              for axis, r in (("forward", resp), ("sideways", side))}
+    for axis, lim in limits.items():
+        print(f"speed-tracking cascade stable {axis} for a gain (coef x zeta) below "
+              + ", ".join(f"{g:.2f} at epsilon {e}" for e, g in lim.items()), flush=True)
     from pure_jax.fileio import write_json  # noqa: PLC0415
-    write_json(args.json, {"t": resp["t"], "v": resp["v"], "tilt": resp["tilt"]})
+    write_json(args.json, {"t": resp["t"], "v": resp["v"], "tilt": resp["tilt"], "v_sideways": side["v"],
+                           "cascade_gain_limit": limits})
     print(f"wrote {args.json}")
     if args.plot:
         other = "mjx" if args.backend == "reduced" else "reduced"
