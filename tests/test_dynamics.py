@@ -500,8 +500,13 @@ def test_step_response_cli(tmp_path, capsys):
     out = tmp_path / "sr.json"
     assert main(["step-response", "--backend", "reduced", "--speed", "0.5", "--seconds", "1", "--json", str(out)]) == 0
     data = json.loads(out.read_text())
-    assert set(data) == {"t", "v", "tilt"} and len(data["t"]) == len(data["v"]) == 200
-    assert data["t"][0] == pytest.approx(DT) and min(data["v"]) < 0
-    assert "dip" in capsys.readouterr().out
+    assert set(data) == {"t", "v", "tilt", "v_sideways", "cascade_gain_limit"}
+    assert len(data["t"]) == len(data["v"]) == len(data["v_sideways"]) == 200
+    assert data["t"][0] == pytest.approx(DT) and min(data["v"]) < 0 and min(data["v_sideways"]) < 0
+    lim = data["cascade_gain_limit"]
+    assert set(lim) == {"forward", "sideways"} and all(set(v) == {"0.96", "0.8"} for v in lim.values())
+    assert all(0.0 < g < 10.0 for v in lim.values() for g in v.values())
+    text = capsys.readouterr().out
+    assert "dip" in text and "cascade stable sideways" in text
     assert main(["step-response", "--speed", "9", "--json", str(tmp_path / "x.json")]) == 2
     assert not (tmp_path / "x.json").exists()
