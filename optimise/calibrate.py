@@ -347,18 +347,17 @@ def loco(sim: Simulator, target: dict, names, iterations, progress=True, log=Non
     declared range (a start no course informed) to the other three courses' own cells,
     the four fits in lockstep; the left-out course's Ci and Tc simulated at each, with an
     interval from the fit's covariance through the Jacobian and the draw of simulated riders.
-    ``resume`` (:func:`loco_resume`): go on from those fits instead of the centres."""
+    ``resume`` (:func:`loco_resume`, every course or none): go on from those fits instead of the centres."""
     lo, hi = _bounds(names)
     problems = [Problem(target, loco_cells(code), False) for code in study.COURSE_CODES]
-    resume = resume or {}
-    starts = [resume[c][0] if c in resume else 0.5 * (lo + hi) for c in study.COURSE_CODES]
+    starts = [resume[c][0] if resume else 0.5 * (lo + hi) for c in study.COURSE_CODES]
     fits = fit_many(sim, problems, starts, iterations, progress, log, "leave one out")
     out = {}
     for code, prob, f in zip(study.COURSE_CODES, problems, fits):
         boot = sim.bootstrap_cells(f.candidate)
         cov = covariance(f.J, names, residual_noise(prob, boot))
         entry = {"theta": dict(zip(names, map(float, f.theta))), "cost_on_three_courses": float(f.r @ f.r),
-                 "start": LOCO_START, "iterations": iterations + (resume[code][1] if code in resume else 0)}
+                 "start": LOCO_START, "iterations": iterations + (resume[code][1] if resume else 0)}
         for k in ("Ci", "Tc"):
             m = float(np.nanmean(f.cells[(k, code)]))
             j = np.array([np.nanmean(c[(k, code)]) - m for c in f.jac_cells[1:]]) / f.h   # d cell / d theta
