@@ -107,6 +107,22 @@ def test_smooth_value_is_the_mean_of_the_steps_smooth_terms():
 
 
 @pytest.mark.slow
+def test_forward_and_reverse_mode_give_the_same_gradient_on_a_short_horizon():
+    """The tuner's gradient by forward mode (early-exit loop) and by reverse mode (full-length,
+    rematerialised loop) on the same trials: one derivative, so on a horizon short enough that
+    the loop does not magnify the two programs' rounding (pure_jax.bench.mode_agreement) they
+    agree to 1e-4 of the gradient's size (targets.md), and the values to float32 rounding."""
+    problem = shared_runs.tiny_problem()
+    z = jnp.asarray(tune.from_values(P.defaults(), NAMES))
+    v_f, g_f, _, _ = problem.smooth_value_and_grad(z, 0, 0.05)
+    v_r, g_r, _, _ = problem.smooth_value_and_grad(z, 0, 0.05, reverse=True)
+    g_f, g_r = np.asarray(g_f), np.asarray(g_r)
+    assert np.all(np.abs(g_f) > 1e-4), g_f   # every parameter moves the objective here
+    np.testing.assert_allclose(v_r, v_f, rtol=1e-5)
+    np.testing.assert_allclose(g_r, g_f, rtol=1e-4, atol=1e-4 * np.max(np.abs(g_f)))
+
+
+@pytest.mark.slow
 def test_resume_after_interruption_gives_the_same_parameters(tmp_path, monkeypatch):
     problem = shared_runs.tiny_problem()   # its programs, as tests/test_scale.py's reference runs them
     full = tune.run_method(problem, "es", str(tmp_path / "a"), "mwcu", resume=False, progress=False)
