@@ -5,8 +5,9 @@ sigmoid(z)`` (so no step, and no exported value, can leave the node's range, or 
 narrower ``--bounds``):
 
 - ``grad``: forward-mode sensitivities (``jax.jacfwd`` through the unrolled closed
-  loop, as DiffTune) of the *smooth* objective, Adam steps from optax, and a
-  temperature schedule that takes the relaxed controller toward the exact one.
+  loop, as DiffTune) of the *smooth* objective, steps of fixed length along its
+  direction (:func:`gradient_optimizer`, optax), and a temperature schedule that takes
+  the relaxed controller toward the exact one.
 - ``es``: CMA-ES from evosax (ask / tell) on the *exact* objective.
 
 Three disjoint sets (:mod:`optimise.sets`): the optimisers step on the training set
@@ -87,7 +88,7 @@ class TuneConfig:
     max_seconds: float = 50.0       # training horizon; validation and test trials run 60 s
     popsize: int = 6                # CMA-ES
     es_sigma: float = 0.6           # in z units
-    lr: float = 0.1                 # Adam, in z units
+    lr: float = 0.1                 # the gradient method's step length, in z units
     temperature0: float = 0.05      # temperature of the smooth controller at step 0 (1 = 1 m, 1 M, ...) ...
     temperature1: float = 0.005     # ... and at the last step (geometric schedule toward the exact form)
     eval_every: int = 5             # exact objective on the monitor subset, every so many steps
@@ -671,6 +672,26 @@ def rank_last(fit: np.ndarray) -> tuple[np.ndarray, int]:
     return np.where(bad, worst + 1.0 + np.abs(worst), fit), int(bad.sum())
 
 
+GRADIENT_STEPS = "normalised"   # in the checkpoints' fingerprint: a checkpoint of other steps is not resumed
+
+
+def gradient_optimizer(lr: float):
+    """The gradient method's steps: normalised gradient descent, ``z -= lr * g / |g|`` (optax).
+
+    The gradient's direction is followed, its size is not: over the tuner's 50 s horizon the
+    gradient changes by 4 to 200 % when the parameters move by a millionth of their range
+    (:mod:`pure_jax.bench.mode_agreement`), so its size is no guide to a step, and its small
+    entries not even to their sign (epsilon's at the node's defaults: -0.27 in float32, +0.26 in
+    float64). Adam scales every coordinate by its own running size, so such an entry gets as
+    long a step as a large steady one (epsilon 0.964 -> 0.944 in ten steps of the default job);
+    here each coordinate moves in proportion to its share of the gradient. On validation
+    (``pure-jax tune --group all --method grad``, seeds 0, 1, 2; 1,000 paired trials each) the
+    objective's change against the defaults was -0.31, -0.05, -0.41 with these steps against
+    -0.14, -0.01, -0.43 with Adam (lr 0.1; README, Training)."""
+    import optax
+    return optax.normalize_by_update_norm(scale_factor=-float(lr))
+
+
 def run_method(problem: Problem, method: str, out_dir: str, stem: str, resume: bool, progress: bool = True,
                monitor=None) -> dict:
     """Runs one optimiser to completion (resuming from its checkpoint if asked).
@@ -682,12 +703,12 @@ def run_method(problem: Problem, method: str, out_dir: str, stem: str, resume: b
 
     cfg, names = problem.cfg, problem.names
     z0 = jnp.asarray(from_values(P.complete(problem.base), problem.space))
-    fingerprint = hashlib.sha256(repr((dataclasses.asdict(cfg), problem.space, method, problem.seed, stem,
-                                       sorted(problem.base.items()), tuple(problem.w),
+    fingerprint = hashlib.sha256(repr((dataclasses.asdict(cfg), problem.space, method, GRADIENT_STEPS, problem.seed,
+                                       stem, sorted(problem.base.items()), tuple(problem.w),
                                        [(s.ids, [c.name for c in s.specs], s.n_trials) for s in problem.sets.values()])
                                       ).encode()).hexdigest()[:16]
     if method == "grad":
-        opt = optax.adam(cfg.lr)
+        opt = gradient_optimizer(cfg.lr)
         opt_state = opt.init(z0)
     else:
         es = CMA_ES(population_size=cfg.popsize, solution=z0)
@@ -802,7 +823,7 @@ def convergence_figure(histories: dict, path: str, n_monitor: int) -> None:
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
     for method, (start, hist) in histories.items():
         pts = [(0, start)] + [(h["rider_seconds"] / 1e3, h["monitor"]) for h in hist if "monitor" in h]
-        ax.plot(*zip(*pts), "o-", label={"grad": "gradient (smooth loop, optax Adam)",
+        ax.plot(*zip(*pts), "o-", label={"grad": "gradient (smooth loop, normalised steps)",
                                          "es": "CMA-ES (evosax, exact loop)"}[method])
     ax.set_xlabel(f"simulation spent (thousand rider-seconds; a gradient rollout counted {GRADIENT_COST:g}x)")
     ax.set_ylabel(f"exact objective, {n_monitor} validation trials")

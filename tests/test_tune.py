@@ -24,9 +24,9 @@ def test_reparametrisation_never_leaves_the_nodes_range():
             assert P.LIVE_PARAMS[n].lo <= x <= P.LIVE_PARAMS[n].hi
         exported = tune.export_values(np.full(len(NAMES), z), NAMES, P.defaults())
         P.validate(exported)  # raises if anything is out of range
-    # an optimiser pushed hard against a bound stays inside it
+    # the tuner's optimiser pushed hard against a bound stays inside it
     import optax
-    opt = optax.adam(10.0)
+    opt = tune.gradient_optimizer(10.0)
     z = jnp.zeros(len(NAMES))
     st = opt.init(z)
     for _ in range(50):
@@ -37,6 +37,20 @@ def test_reparametrisation_never_leaves_the_nodes_range():
     # defaults round-trip through the parametrisation
     back = tune.to_values(jnp.asarray(tune.from_values(P.defaults(), NAMES)), NAMES)
     np.testing.assert_allclose(np.asarray(back), [P.defaults()[n] for n in NAMES], rtol=1e-4)
+
+
+def test_a_gradient_step_has_the_step_length_along_the_negative_gradient():
+    """Normalised descent: z moves by exactly lr, along -g / |g|, whatever the gradient's size;
+    an entry 100 times smaller than another moves 100 times less (worked by hand: g = (3, 4, 0.04),
+    |g| = 5.00016, lr 0.1; optax adds 1e-6 to |g|, 2e-5 of it at the smallest scale here)."""
+    import optax
+    opt = tune.gradient_optimizer(0.1)
+    z = jnp.zeros(3)
+    st = opt.init(z)
+    for scale in (1.0, 1e-2, 1e3):
+        g = jnp.array([3.0, 4.0, 0.04]) * scale
+        u, st = opt.update(g, st, z)
+        np.testing.assert_allclose(np.asarray(optax.apply_updates(z, u)), [-0.06, -0.08, -0.0008], rtol=1e-4)
 
 
 @pytest.mark.slow
