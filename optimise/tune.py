@@ -687,7 +687,7 @@ def gradient_optimizer(lr: float):
     here each coordinate moves in proportion to its share of the gradient. On validation
     (``pure-jax tune --group all --method grad``, seeds 0, 1, 2; 1,000 paired trials each) the
     objective's change against the defaults was -0.31, -0.05, -0.41 with these steps against
-    -0.14, -0.01, -0.43 with Adam (lr 0.1; README, Training)."""
+    -0.14, -0.01, -0.43 with Adam (lr 0.1; :mod:`pure_jax.bench.gradient_steps`)."""
     import optax
     return optax.normalize_by_update_norm(scale_factor=-float(lr))
 
