@@ -683,7 +683,7 @@ def gradient_optimizer(lr: float):
     (:mod:`pure_jax.bench.mode_agreement`), so its size is no guide to a step, and its small
     entries not even to their sign (epsilon's at the node's defaults: -0.27 in float32, +0.26 in
     float64). Adam scales every coordinate by its own running size, so such an entry gets as
-    long a step as a large steady one (epsilon 0.964 -> 0.944 in ten steps of the default job);
+    long a step as a large steady one (epsilon 0.96 -> 0.944 in ten Adam steps at seed 0);
     here each coordinate moves in proportion to its share of the gradient. On validation
     (``pure-jax tune --group all --method grad``, seeds 0, 1, 2; 1,000 paired trials each) the
     objective's change against the defaults was -0.31, -0.05, -0.41 with these steps against
