@@ -48,8 +48,9 @@ from the centre of every declared range (a start no course informed), to the oth
 courses' own cells only (not the per-mode cells, which pool all four), the four fits in
 lockstep (:func:`fit_many`); the left-out course's pooled Ci and Tc simulated at each,
 with an interval (that fit's covariance through the Jacobian, and the draw of simulated
-riders). When the starting calibration holds such fits (the same constants, from the centres,
-to the same target), each goes on from its own point (:func:`loco_resume`): none of them saw
+riders). When the starting calibration holds such fits (the same constants or some of them,
+from the centres, to the same target), each goes on from its own point, a constant it did not
+hold from the centre of its range (:func:`loco_resume`): none of them saw
 its course, so neither does the continuation, and the file counts the iterations of both.
 """
 from __future__ import annotations
@@ -79,7 +80,7 @@ from pure_jax.rider import calibration, profile as rider_profile
 #: shipped file every rider's bandwidth sits at torso_wn_max), and yaw_gain.
 FIT_DEFAULT = ("preferred_speed", "lat_accel", "room_time", "anticipation", "reaction_delay", "heading_lead",
                "lateral_gain", "jitter", "brake_judgement", "feedback_gain", "compliance", "steering_gain",
-               "torso_wn_max", "decel", "preview", "yaw_damping")
+               "torso_wn_max", "decel", "preview", "yaw_damping", "sc_room_fraction")
 FIT_QUICK = ("preferred_speed", "anticipation", "room_time")
 POPULATION_SEED = 7_000_000
 SE_FLOOR = 0.05
@@ -327,18 +328,22 @@ LOCO_START = "centre of each declared range"
 
 def loco_resume(document: dict, names, target_label: str) -> dict:
     """The leave-one-course-out fits of a calibration file, to go on from: ``{code: (theta,
-    iterations done)}`` when the file holds one for every course, over ``names``, from the range
-    centres, to the same target; else ``{}`` (start from the centres). Each of those points was
-    fitted without its course, so going on from it keeps the course unseen."""
+    iterations done)}`` when the file holds one for every course, over ``names`` or some of
+    them, from the range centres, to the same target; else ``{}`` (start from the centres).
+    A constant of ``names`` those fits did not hold starts from the centre of its range, as
+    they did. Each of those points was fitted without its course, so going on from it keeps
+    the course unseen."""
     prev = document.get("leave_one_course_out") or {}
     if document.get("target") != target_label or set(prev) != set(study.COURSE_CODES):
         return {}
+    lo, hi = _bounds(names)
+    centre = dict(zip(names, 0.5 * (lo + hi)))
     out = {}
     for code, e in prev.items():
         theta = e.get("theta") or {}
-        if list(theta) != list(names) or e.get("start") != LOCO_START:
+        if not theta or not set(theta) <= set(names) or e.get("start") != LOCO_START:
             return {}
-        out[code] = (np.array([theta[n] for n in names], np.float64), int(e["iterations"]))
+        out[code] = (np.array([theta.get(n, centre[n]) for n in names], np.float64), int(e["iterations"]))
     return out
 
 

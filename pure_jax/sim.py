@@ -718,6 +718,7 @@ def _trial(cfg: SimConfig, params: ControllerParams, mode, profile, course, temp
     form = loop_form(cfg, temperature)
     if not _is_number(temperature):       # a Python number stays static: one controller form traced
         temperature = jnp.asarray(temperature, form.dtype)
+    profile = behaviour.in_mode(profile, mode)
     return _Trial(cfg, form, params, jnp.asarray(mode, jnp.int32), temperature, profile, course, _geometry(course),
                   rider_profile.tes_ranges(profile), rider_profile.rider_body(profile))
 

@@ -431,8 +431,8 @@ def test_calibration_sweep_reads_changes_and_refuses_unknown_constants():
 
 
 def test_leave_one_course_out_goes_on_from_a_files_own_fits_of_the_same_problem():
-    """A file's leave-one-out fits are resumed only when they fitted the same constants, from
-    the range centres, to the same target; with no further iteration each stays where the file
+    """A file's leave-one-out fits are resumed only when they fitted the same constants (or some
+    of them: a new one from its range centre), from the range centres, to the same target; with no further iteration each stays where the file
     left it, and the iterations of both runs are counted."""
     names = ("preferred_speed", "room_time", "anticipation")
     label = "the paper's Table II and text findings"
@@ -443,7 +443,11 @@ def test_leave_one_course_out_goes_on_from_a_files_own_fits_of_the_same_problem(
     resume = calibrate.loco_resume(doc, names, label)
     assert sorted(resume) == sorted(study.COURSE_CODES)
     assert calibrate.loco_resume(doc, names, "my table") == {}
-    assert calibrate.loco_resume(doc, names[:2], label) == {}
+    assert calibrate.loco_resume(doc, names[:2], label) == {}   # the file's fits held a constant not fitted now
+    more = calibrate.loco_resume(doc, names + ("lateral_gain",), label)   # a constant new to the fits: its centre
+    lo, hi = calibration.CONSTANTS["lateral_gain"].lo, calibration.CONSTANTS["lateral_gain"].hi
+    for c in study.COURSE_CODES:
+        np.testing.assert_allclose(more[c][0], [points[c][n] for n in names] + [0.5 * (lo + hi)])
     assert calibrate.loco_resume({"target": label}, names, label) == {}
     part = dict(doc, leave_one_course_out={c: doc["leave_one_course_out"][c] for c in study.COURSE_CODES[:3]})
     assert calibrate.loco_resume(part, names, label) == {}

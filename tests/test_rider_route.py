@@ -1,6 +1,7 @@
 """The rider's plan of a course: rounded corners and the room along the route, against
 numbers worked out by hand from the built-in courses' geometry (build_courses.py: the
 0.70 m S-turn path has walls 0.35 m either side of the centre line, 90 degree turns)."""
+import collections
 import math
 
 import jax.numpy as jnp
@@ -58,3 +59,18 @@ def test_room_along_the_route(st_narrow):
     lim = np.asarray(B._room_limits(rs, jnp.float32(1.0), Prof))
     here = np.argmin(np.abs(s - 1.0))
     assert lim[here] == pytest.approx(0.05 / 0.09, rel=0.05)
+
+
+def test_with_speed_assistance_on_the_rider_keeps_a_share_of_their_room_time(st_narrow):
+    """Modes 2 and 3 (the node's speed assistance on) scale the room time by sc_room_fraction;
+    modes 0 and 1 leave the rider as they are. A 0.05 m room at room time 0.1 s is passed at
+    0.5 m/s, at 0.625 m/s with 0.8 of it."""
+    s, room = (np.asarray(a) for a in B.plan_room(st_narrow))
+    rs = B.RiderState(*([None] * len(B.RiderState._fields)))._replace(room_s=jnp.asarray(s), room=jnp.asarray(room))
+    here = np.argmin(np.abs(s - 1.0))
+    Prof = collections.namedtuple("Prof", "decel brake_judgement room_time sc_room_fraction")
+    prof = Prof(0.4, 1.0, jnp.float32(0.1), jnp.float32(0.8))
+    for mode, room_time in ((0, 0.1), (1, 0.1), (2, 0.08), (3, 0.08)):
+        p = B.in_mode(prof, mode)
+        assert float(p.room_time) == pytest.approx(room_time, rel=1e-6)
+        assert float(B._room_limits(rs, jnp.float32(1.0), p)[here]) == pytest.approx(0.05 / room_time, rel=0.05)

@@ -168,6 +168,15 @@ constants:
     sd: 0.19171978691506852
     prior_sd: 0.2886751345948129
     identified: false
+  sc_room_fraction:
+    value: 1.0
+    lo: 0.4
+    hi: 1.0
+    unit: ''
+    reason: 'the share of their own room time a rider keeps with the node''s speed assistance on: riders leave part of
+      the distance keeping to an assistance they trust (1: none); the study''s riders rode as fast with shared control
+      as without it; this file was fitted without it: 1 is the model it was fitted with'
+    fitted: false
 fitted:
 - preferred_speed
 - lat_accel

@@ -32,7 +32,8 @@ rider sees at its start); steps 4-6 act on the plan every control tick, :func:`t
    4 (m/s)/m. The room along the route (distance to the nearest box less the robot's
    radius, planned at 128 route points, :func:`plan_room`) caps the speed at each tight
    spot j at ``room_j / room_time`` (at 0.09 s: 0.55 m/s with 5 cm each side), braked for in
-   time the same way. The nearest box ahead (inside a 0.2 m half-width strip along
+   time the same way (with the node's speed assistance on, at ``room_j / (sc_room_fraction
+   room_time)``: :func:`in_mode`). The nearest box ahead (inside a 0.2 m half-width strip along
    ``d``, up to 7 m; boxes beyond
    the next turn are the wall where the path turns and are left to the corner's limit) at
    distance D allows ``sqrt(2 decel (D - 0.4 m) / brake_judgement)``. brake_judgement < 1
@@ -72,8 +73,8 @@ rider sees at its start); steps 4-6 act on the plan every control tick, :func:`t
 Calibration
 -----------
 The population constants (the trait bases of :mod:`pure_jax.rider.profile`, and
-``anticipation``, ``heading_lead``, ``room_time``, ``lateral_gain`` and ``yaw_damping``
-here, carried per rider in the profile) come from the calibration file
+``anticipation``, ``heading_lead``, ``room_time``, ``lateral_gain``, ``yaw_damping`` and
+``sc_room_fraction`` here, carried per rider in the profile) come from the calibration file
 (:mod:`pure_jax.rider.calibration`), fitted to the published study by ``pure-jax
 calibrate``; docs/calibration.md shows the fit. The constants in capitals below are the
 model's structure (geometry, smoothing temperatures, sample counts), not fitted.
@@ -251,6 +252,17 @@ def plan_room(course):
     nearest = lambda p: jnp.min(box_distance_trig(course.box_center, course.box_half, c, sn, course.box_mask, p)[0])
     dist = jax.lax.map(jax.vmap(nearest), pts.reshape(ROOM_CHUNKS, -1, 2)).reshape(-1)
     return s.astype(jnp.float32), (dist - ROBOT_RADIUS).astype(jnp.float32)
+
+
+def in_mode(profile: RiderProfile, mode) -> RiderProfile:
+    """The rider as they ride in controller ``mode`` (onboard.md): with the node's speed
+    assistance on (modes 2 and 3) they keep ``sc_room_fraction`` of their room time, and pass
+    a tight spot that much faster (riders leave part of their distance keeping to an
+    assistance they trust, as drivers do with driver assistance: the study's riders rode as
+    fast with shared control as without it, and touched less); in modes 0 and 1 (no
+    assistance) the rider is unchanged."""
+    assisted = jnp.asarray(mode, jnp.int32) >= 2
+    return profile._replace(room_time=profile.room_time * jnp.where(assisted, profile.sc_room_fraction, 1.0))
 
 
 def _room_limits(rs, s, profile):

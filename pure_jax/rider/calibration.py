@@ -4,8 +4,8 @@ Every constant of the simulated rider that is not a measurement of the rider (Ta
 the study gives those) is a population constant here: the bases of the behaviour traits
 (each rider's trait is ``base * exp(a c + s z)``, :mod:`pure_jax.rider.profile`), the
 torso bandwidth's cap, the compliance's logit, and the behaviour's own timing constants
-(anticipation, heading lead, room time, lateral gain, yaw damping,
-:mod:`pure_jax.rider.behaviour`). Each has a declared range and the reason for it
+(anticipation, heading lead, room time, lateral gain, yaw damping, the room time kept
+with shared control on, :mod:`pure_jax.rider.behaviour`). Each has a declared range and the reason for it
 (:data:`CONSTANTS`). The trait model's exponents ``a`` and spreads ``s`` are structure,
 not constants of the fit: the study reports cell means over riders, which say little
 about how riders differ from each other.
@@ -74,6 +74,10 @@ CONSTANTS: dict[str, Constant] = {
                           "at most (0.05 m of room: 1.25 to 0.25 m/s)"),
     "lateral_gain": Constant(0.20, 1.20, "1/s", "sideways correction per m of predicted cross-track error"),
     "yaw_damping": Constant(0.20, 1.20, "s", "twist eased off per rad/s of yaw rate already under way"),
+    "sc_room_fraction": Constant(0.40, 1.00, "", "the share of their own room time a rider keeps with the "
+                                 "node's speed assistance on: riders leave part of the distance keeping to an "
+                                 "assistance they trust (1: none); the study's riders rode as fast with shared "
+                                 "control as without it"),
 }
 NAMES = tuple(CONSTANTS)
 
@@ -100,6 +104,7 @@ class Calibration(NamedTuple):
     room_time: Any
     lateral_gain: Any
     yaw_damping: Any
+    sc_room_fraction: Any
 
 
 assert Calibration._fields == NAMES

@@ -126,7 +126,7 @@ TRAIT_MODEL = {
 COMPLIANCE_MODEL = (1.0, 0.8)  # compliance = sigmoid(b + a c + s z), b from the calibration
 #: Population constants of the behaviour itself, carried per rider in the profile so that a
 #: batch may mix calibrations (a fit's candidates, randomised riders) in one compiled loop.
-BEHAVIOUR_CONSTANTS = ("anticipation", "heading_lead", "room_time", "lateral_gain", "yaw_damping")
+BEHAVIOUR_CONSTANTS = ("anticipation", "heading_lead", "room_time", "lateral_gain", "yaw_damping", "sc_room_fraction")
 TRAIT_FIELDS = tuple(TRAIT_MODEL) + ("compliance",)
 CALIBRATION_TAG = 7   # key fold of a rider's own draw of the calibration (randomised riders)
 _ABU_REF = {k: v[0] for k, v in TABLE_I["abu"].items()}
@@ -160,6 +160,7 @@ class RiderProfile(NamedTuple):
     room_time: Any           # s: a spot with room x beside the robot is passed at x / room_time at most
     lateral_gain: Any        # 1/s sideways correction per m of predicted cross-track error
     yaw_damping: Any         # s: twist eased off per rad/s of yaw rate under way
+    sc_room_fraction: Any    # share of room_time kept with the node's speed assistance on (behaviour.in_mode)
 
 
 def trunk_capacity(anthro: dict[str, Any]) -> Any:
