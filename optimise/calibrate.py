@@ -29,7 +29,7 @@ constants', and finite differences are smooth enough to take.
 
 How: Levenberg-Marquardt on the weighted residuals, its Jacobian by forward differences
 (a step of ``step`` of each constant's range) in one batch with every trial step
-(several damping values, also one batch). A least-squares fit of 36 residuals in 16
+(several damping values, also one batch). A least-squares fit of 36 residuals in 17
 unknowns gains most in a handful of iterations of k + 1 + 4 batched evaluations, where
 CMA-ES would need hundreds of evaluations of an objective this noisy; the Jacobian gives
 the uncertainty too.

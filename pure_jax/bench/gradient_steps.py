@@ -22,7 +22,7 @@ import tempfile
 RULES = ("normalised", "adam")
 
 
-def run_rule(rule: str, seed: int, group: str, out_dir: str) -> dict:
+def run_rule(rule: str, seed: int, group: str, out_dir: str, calibration=None) -> dict:
     import optax
     from optimise import tune
     from pure_jax import cli
@@ -30,7 +30,8 @@ def run_rule(rule: str, seed: int, group: str, out_dir: str) -> dict:
     if rule == "adam":
         tune.gradient_optimizer = lambda lr: optax.adam(lr)
     try:
-        rc = cli.main(["tune", "--group", group, "--method", "grad", "--seed", str(seed), "--out", out_dir])
+        rc = cli.main(["tune", "--group", group, "--method", "grad", "--seed", str(seed), "--out", out_dir]
+                      + (["--calibration", calibration] if calibration else []))
     finally:
         tune.gradient_optimizer = keep
     if rc:
@@ -47,12 +48,14 @@ def main(argv=None) -> int:
     ap.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2])
     ap.add_argument("--group", default="all", choices=("abu", "mwcu", "all"))
     ap.add_argument("--json", help="write the figures here")
+    from pure_jax.cli import add_calibration_args
+    add_calibration_args(ap)
     args = ap.parse_args(argv)
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         for seed in args.seeds:
             for rule in RULES:
-                r = run_rule(rule, seed, args.group, os.path.join(tmp, f"{rule}_{seed}"))
+                r = run_rule(rule, seed, args.group, os.path.join(tmp, f"{rule}_{seed}"), args.calibration)
                 rows.append(r)
                 c = r["change"]
                 print(f"seed {seed} {rule:10s}: validation objective change {c['mean']:+.3f} "

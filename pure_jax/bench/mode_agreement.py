@@ -59,7 +59,11 @@ def main(argv=None) -> int:
     ap.add_argument("--nudge", type=float, default=1e-6,
                     help="the forward-mode gradient again with every parameter moved by this fraction of its range")
     ap.add_argument("--json", help="write the figures here")
+    from pure_jax.cli import add_calibration_args
+    add_calibration_args(ap)
     args = ap.parse_args(argv)
+    from pure_jax.rider import calibration
+    calibration.use(args.calibration)
     if args.x64:
         os.environ["JAX_ENABLE_X64"] = "1"
     import jax
