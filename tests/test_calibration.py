@@ -432,8 +432,9 @@ def test_calibration_sweep_reads_changes_and_refuses_unknown_constants():
 
 def test_leave_one_course_out_goes_on_from_a_files_own_fits_of_the_same_problem():
     """A file's leave-one-out fits are resumed only when they fitted the same constants (or some
-    of them: a new one from its range centre), from the range centres, to the same target; with no further iteration each stays where the file
-    left it, and the iterations of both runs are counted."""
+    of them: a new one from its range centre), from the range centres, to the same target; with
+    no further iteration each stays where the file left it, and the iterations of both runs are
+    counted."""
     names = ("preferred_speed", "room_time", "anticipation")
     label = "the paper's Table II and text findings"
     points = {c: {n: 0.5 + 0.01 * i + 0.1 * j for j, n in enumerate(names)}

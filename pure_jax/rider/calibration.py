@@ -5,8 +5,8 @@ the study gives those) is a population constant here: the bases of the behaviour
 (each rider's trait is ``base * exp(a c + s z)``, :mod:`pure_jax.rider.profile`), the
 torso bandwidth's cap, the compliance's logit, and the behaviour's own timing constants
 (anticipation, heading lead, room time, lateral gain, yaw damping, the room time kept
-with shared control on, :mod:`pure_jax.rider.behaviour`). Each has a declared range and the reason for it
-(:data:`CONSTANTS`). The trait model's exponents ``a`` and spreads ``s`` are structure,
+with shared control on, :mod:`pure_jax.rider.behaviour`). Each has a declared range and the
+reason for it (:data:`CONSTANTS`). The trait model's exponents ``a`` and spreads ``s`` are structure,
 not constants of the fit: the study reports cell means over riders, which say little
 about how riders differ from each other.
 
