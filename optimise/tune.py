@@ -687,7 +687,8 @@ def gradient_optimizer(lr: float):
     here each coordinate moves in proportion to its share of the gradient. On validation
     (``pure-jax tune --group all --method grad``, seeds 0, 1, 2; 1,000 paired trials each) the
     objective's change against the defaults was -0.31, -0.05, -0.41 with these steps against
-    -0.14, -0.01, -0.43 with Adam (lr 0.1; :mod:`pure_jax.bench.gradient_steps`)."""
+    -0.14, -0.01, -0.43 with Adam (lr 0.1; :mod:`pure_jax.bench.gradient_steps`, with the riders
+    of ``docs/calibration_runs/4_sixteen_loco.yaml``)."""
     import optax
     return optax.normalize_by_update_norm(scale_factor=-float(lr))
 

@@ -62,13 +62,13 @@ def main(argv=None) -> int:
     from pure_jax.cli import add_calibration_args
     add_calibration_args(ap)
     args = ap.parse_args(argv)
-    from pure_jax.rider import calibration
-    calibration.use(args.calibration)
     if args.x64:
         os.environ["JAX_ENABLE_X64"] = "1"
     import jax
     if args.x64:
         jax.config.update("jax_enable_x64", True)
+    from pure_jax.rider import calibration
+    calibration.use(args.calibration)
     from pure_jax.bench import gradient_check as gc
     values = gc.point_values(args.point)
     dtype = "float64" if args.x64 else "float32"
